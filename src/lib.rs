@@ -1,0 +1,15 @@
+//! # cnrrt
+//!
+//! The facade of the cnrrt workspace: re-exports the member crates under one roof.
+//!
+//! ```
+//! use cnrrt::grid::OccupancyGrid;
+//! use cnrrt::core::{Point, Validity};
+//! let grid = OccupancyGrid::from_ascii("....\n.#..\n....").unwrap();
+//! assert!(grid.is_valid_segment(&Point::new(0.0, 0.0), &Point::new(3.0, 0.0)));
+//! ```
+#![forbid(unsafe_code)]
+#![deny(missing_docs)]
+
+pub use cnrrt_core as core;
+pub use cnrrt_grid as grid;
