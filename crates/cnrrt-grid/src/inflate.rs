@@ -22,105 +22,97 @@ const FAR: u64 = u64::MAX / 4;
 pub fn squared_distance_transform(grid: &OccupancyGrid) -> Vec<u64> {
     let (w, h) = (grid.width(), grid.height());
     let cells = grid.cells();
-    // Pass 1: per column, the distance in rows to the nearest occupied cell (row-major sweeps).
-    let mut vertical = vec![FAR; w * h];
-    for c in 0..w {
-        if cells[c] {
-            vertical[c] = 0;
+    // Pass 1: per column, the distance in rows to the nearest occupied cell (row-major sweeps,
+    // so memory is read in order). `u32::MAX` means "no occupied cell in this column".
+    const NONE: u32 = u32::MAX;
+    let mut vertical = vec![NONE; w * h];
+    for (v, &occ) in vertical[..w].iter_mut().zip(&cells[..w]) {
+        if occ {
+            *v = 0;
         }
     }
     for r in 1..h {
         let (above, here) = vertical.split_at_mut(r * w);
         let above = &above[(r - 1) * w..];
-        for c in 0..w {
-            here[c] = if cells[r * w + c] {
-                0
-            } else {
-                above[c].saturating_add(1).min(FAR)
-            };
+        let row = &cells[r * w..(r + 1) * w];
+        for ((v, &a), &occ) in here[..w].iter_mut().zip(above).zip(row) {
+            *v = if occ { 0 } else { a.saturating_add(1) };
         }
     }
     for r in (0..h.saturating_sub(1)).rev() {
         let (here, below) = vertical.split_at_mut((r + 1) * w);
-        let here = &mut here[r * w..];
-        for c in 0..w {
-            let b = below[c].saturating_add(1);
-            if b < here[c] {
-                here[c] = b;
-            }
+        for (v, &b) in here[r * w..].iter_mut().zip(&below[..w]) {
+            *v = (*v).min(b.saturating_add(1));
         }
     }
-    // Pass 2: per row, the lower envelope of parabolas f(q) + (c − q)².
+    // Pass 2: per row, the lower envelope of the parabolas f(q) + (c − q)².
     let mut out = vec![FAR; w * h];
-    let mut f = vec![0u64; w];
-    let mut v = vec![0usize; w];
-    let mut z = vec![0usize; w + 1]; // envelope boundaries, as "first column where parabola k wins"
+    let mut f = vec![0i64; w];
+    let mut stack = vec![(0usize, 0i64); w];
     for r in 0..h {
-        for c in 0..w {
-            let d = vertical[r * w + c];
-            f[c] = if d >= FAR { FAR } else { d * d };
+        let mut any = false;
+        for (fc, &d) in f.iter_mut().zip(&vertical[r * w..(r + 1) * w]) {
+            *fc = if d == NONE {
+                -1
+            } else {
+                any = true;
+                i64::from(d) * i64::from(d)
+            };
         }
-        lower_envelope(&f, &mut v, &mut z, &mut out[r * w..(r + 1) * w]);
+        if any {
+            lower_envelope(&f, &mut stack, &mut out[r * w..(r + 1) * w]);
+        }
     }
     out
 }
 
-/// One row of the transform: `out[c] = min_q f[q] + (c − q)²` over finite `f[q]`.
-fn lower_envelope(f: &[u64], v: &mut [usize], z: &mut [usize], out: &mut [u64]) {
-    let n = f.len();
-    // Parabola q beats parabola p (< q) from column ceil(s) on, s = ((f_q+q²) − (f_p+p²)) / 2(q−p).
-    // `start_of(p, q)` is the first integer column ≥ 0 where q is at least as low as p.
-    let start_of = |p: usize, q: usize| -> i64 {
-        let num = (f[q] + (q * q) as u64) as i128 - (f[p] + (p * p) as u64) as i128;
-        let den = 2 * (q - p) as i128;
-        // ceil(num / den) for den > 0
-        let s = num.div_euclid(den) + i128::from(num.rem_euclid(den) != 0);
-        s.clamp(0, n as i128) as i64
+/// One row of the transform: `out[c] = min_q f[q] + (c − q)²` over the `f[q] ≥ 0` (at least
+/// one). Division-free: parabola crossings are compared by cross-multiplication, so the
+/// result is exact. `stack` holds `(q, f[q] + q²)`.
+fn lower_envelope(f: &[i64], stack: &mut [(usize, i64)], out: &mut [u64]) {
+    // F(q) = f(q) + q² < 2^54; a crossing comparison multiplies it by a column distance, which
+    // fits i64 while both stay below 2^62 (rows up to 2^20 cells wide), i128 beyond.
+    if f.len() <= 1 << 20 {
+        envelope::<i64>(f, stack, out)
+    } else {
+        envelope::<i128>(f, stack, out)
+    }
+}
+
+fn envelope<T>(f: &[i64], stack: &mut [(usize, i64)], out: &mut [u64])
+where
+    T: Copy + From<i64> + PartialOrd + std::ops::Sub<Output = T> + std::ops::Mul<Output = T>,
+{
+    // Parabola b (between a < b < c) is never strictly lowest when the crossing of a and b
+    // lies at or right of the crossing of b and c: s(a, b) ≥ s(b, c), where
+    // s(p, q) = (F(q) − F(p)) / 2(q − p).
+    let hidden = |(a, fa): (usize, i64), (b, fb): (usize, i64), (c, fc): (usize, i64)| -> bool {
+        let (ab, bc) = (T::from((b - a) as i64), T::from((c - b) as i64));
+        (T::from(fb) - T::from(fa)) * bc >= (T::from(fc) - T::from(fb)) * ab
     };
-    let mut k: usize = 0;
-    let mut any = false;
-    for q in 0..n {
-        if f[q] >= FAR {
+    let mut len = 0usize;
+    for (q, &fq) in f.iter().enumerate() {
+        if fq < 0 {
             continue;
         }
-        if !any {
-            any = true;
-            v[0] = q;
-            z[0] = 0;
-            k = 0;
-            continue;
+        let entry = (q, fq + (q * q) as i64);
+        while len >= 2 && hidden(stack[len - 2], stack[len - 1], entry) {
+            len -= 1;
         }
-        loop {
-            let s = start_of(v[k], q) as usize;
-            if s <= z[k] {
-                // q wins from before where v[k] starts: v[k] never appears
-                if k == 0 {
-                    v[0] = q;
-                    z[0] = 0;
-                    break;
-                }
-                k -= 1;
-            } else {
-                k += 1;
-                v[k] = q;
-                z[k] = s;
-                break;
-            }
-        }
+        stack[len] = entry;
+        len += 1;
     }
-    if !any {
-        out.fill(FAR);
-        return;
-    }
-    z[k + 1] = n;
+    // Crossings increase along the stack, so one forward sweep finds each column's parabola.
+    let value = |q: usize, c: usize| -> u64 {
+        let d = c.abs_diff(q) as u64;
+        f[q] as u64 + d * d
+    };
     let mut j = 0;
     for (c, o) in out.iter_mut().enumerate() {
-        while z[j + 1] <= c {
+        while j + 1 < len && value(stack[j + 1].0, c) <= value(stack[j].0, c) {
             j += 1;
         }
-        let q = v[j];
-        let d = c.abs_diff(q) as u64;
-        *o = f[q] + d * d;
+        *o = value(stack[j].0, c);
     }
 }
 
@@ -158,9 +150,69 @@ pub fn inflate(raw: &OccupancyGrid, margin: f64) -> Result<OccupancyGrid, GridEr
         return Ok(raw.clone());
     }
     let t = squared_threshold(margin);
-    let d2 = squared_distance_transform(raw);
-    let cells = d2.into_iter().map(|d| d <= t).collect();
+    let cells = truncated_transform(raw, t);
     OccupancyGrid::from_cells(raw.width(), raw.height(), cells)
+}
+
+/// Whether each cell's squared distance to the nearest occupied cell is `≤ t`: the exact
+/// distance transform of [`squared_distance_transform`] truncated at `t`, which is all
+/// inflation needs and lets both passes run branch-free in row-major order.
+///
+/// Pass 1 is the same column distance, capped at `r + 1` with `r = ⌊√t⌋` (a larger column
+/// distance can never reach `t`). Pass 2 replaces the lower envelope by its truncated form:
+/// column `q` with column distance `d ≤ r` covers the columns `c` with
+/// `d² + (c − q)² ≤ t`, i.e. `|c − q| ≤ ⌊√(t − d²)⌋`; two running-extreme sweeps take the
+/// union of these intervals.
+fn truncated_transform(grid: &OccupancyGrid, t: u64) -> Vec<bool> {
+    let (w, h) = (grid.width(), grid.height());
+    let cells = grid.cells();
+    // Distances beyond the map's extent behave like "never": cap there so the table is small.
+    let cap = t.isqrt().min(w.max(h) as u64) as u32 + 1;
+    // half[d] = ⌊√(t − d²)⌋ for d < cap; half[cap] sends the interval out of reach.
+    let far = -(1i64 << 40);
+    let half: Vec<i64> = (0..=cap)
+        .map(|d| {
+            if d == cap {
+                far
+            } else {
+                (t - u64::from(d) * u64::from(d)).isqrt().min(w as u64) as i64
+            }
+        })
+        .collect();
+    let mut vertical = vec![cap; w * h];
+    for (v, &occ) in vertical[..w].iter_mut().zip(&cells[..w]) {
+        if occ {
+            *v = 0;
+        }
+    }
+    for r in 1..h {
+        let (above, here) = vertical.split_at_mut(r * w);
+        let above = &above[(r - 1) * w..];
+        let row = &cells[r * w..(r + 1) * w];
+        for ((v, &a), &occ) in here[..w].iter_mut().zip(above).zip(row) {
+            *v = if occ { 0 } else { (a + 1).min(cap) };
+        }
+    }
+    for r in (0..h.saturating_sub(1)).rev() {
+        let (here, below) = vertical.split_at_mut((r + 1) * w);
+        for (v, &b) in here[r * w..].iter_mut().zip(&below[..w]) {
+            *v = (*v).min(b + 1);
+        }
+    }
+    let mut out = vec![false; w * h];
+    for (vrow, orow) in vertical.chunks_exact(w).zip(out.chunks_exact_mut(w)) {
+        let mut reach = far;
+        for (c, (&d, o)) in vrow.iter().zip(orow.iter_mut()).enumerate() {
+            reach = reach.max(c as i64 + half[d as usize]);
+            *o = reach >= c as i64;
+        }
+        let mut reach = i64::MAX;
+        for (c, (&d, o)) in vrow.iter().zip(orow.iter_mut()).enumerate().rev() {
+            reach = reach.min(c as i64 - half[d as usize]);
+            *o |= reach <= c as i64;
+        }
+    }
+    out
 }
 
 impl OccupancyGrid {
