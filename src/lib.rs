@@ -13,3 +13,8 @@
 
 pub use cnrrt_core as core;
 pub use cnrrt_grid as grid;
+
+/// The README's Rust examples, compiled and run as doctests so the README stays true.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;

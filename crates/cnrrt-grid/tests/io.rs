@@ -58,12 +58,7 @@ fn ros_map_keeps_resolution_and_origin_and_reads_thresholds() {
         io::load_map(tmp("hand.yaml")).unwrap().cells(),
         &[true, true, false]
     );
-    std::fs::write(
-        tmp("neg.yaml"),
-        yaml.replace("negate: 0", "negate: 1")
-            .replace("hand.pgm", "hand.pgm"),
-    )
-    .unwrap();
+    std::fs::write(tmp("neg.yaml"), yaml.replace("negate: 0", "negate: 1")).unwrap();
     assert_eq!(
         io::load_map(tmp("neg.yaml")).unwrap().cells(),
         &[false, true, true]

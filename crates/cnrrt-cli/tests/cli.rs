@@ -1,0 +1,143 @@
+//! The `cnrrt` binary end to end: outputs, and the one-line error contract of SPEC.md.
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn cnrrt(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_cnrrt"))
+        .args(args)
+        .output()
+        .expect("the cnrrt binary runs")
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("cnrrt-cli-{}-{name}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// Asserts the SPEC error contract: non-zero exit, exactly one non-empty line on stderr that
+/// contains `needle`, nothing on stdout, and no panic.
+fn assert_one_line_error(out: &Output, needle: &str) {
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success(), "expected failure, stderr: {stderr}");
+    assert_eq!(
+        stderr.lines().count(),
+        1,
+        "one line expected, got: {stderr:?}"
+    );
+    assert!(stderr.contains(needle), "{needle:?} not in {stderr:?}");
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    assert!(out.stdout.is_empty());
+}
+
+fn write_ascii_map(dir: &Path) -> PathBuf {
+    // 10×6 with a 2×2 block: 4 of 60 cells occupied.
+    let grid = cnrrt_grid::OccupancyGrid::from_ascii(
+        "..........\n..........\n....##....\n....##....\n..........\n..........",
+    )
+    .unwrap();
+    let path = dir.join("block.png");
+    cnrrt_grid::io::save_map(&grid, &path).unwrap();
+    path
+}
+
+#[test]
+fn info_reports_size_and_fractions() {
+    let dir = scratch("info");
+    let map = write_ascii_map(&dir);
+    let out = cnrrt(&[
+        "info",
+        "--map",
+        map.to_str().unwrap(),
+        "--margin",
+        "1",
+        "--json",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["width"], 10);
+    assert_eq!(v["height"], 6);
+    let occ = v["occupied_fraction"].as_f64().unwrap();
+    assert!((occ - 4.0 / 60.0).abs() < 1e-12);
+    // Margin 1 adds the 8 edge-adjacent cells around the 2×2 block (corners are at √2 > 1).
+    let inflated = v["inflated_occupied_fraction"].as_f64().unwrap();
+    assert!((inflated - 12.0 / 60.0).abs() < 1e-12);
+
+    let text = cnrrt(&["info", "--map", map.to_str().unwrap()]);
+    assert!(text.status.success());
+    let text = String::from_utf8(text.stdout).unwrap();
+    assert!(text.contains("10 x 6"), "{text}");
+}
+
+#[test]
+fn inflate_writes_the_inflated_grid() {
+    let dir = scratch("inflate");
+    let map = write_ascii_map(&dir);
+    let out_path = dir.join("inflated.map");
+    let out = cnrrt(&[
+        "inflate",
+        "--map",
+        map.to_str().unwrap(),
+        "--margin",
+        "1",
+        "--out",
+        out_path.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let written = cnrrt_grid::io::load_map(&out_path).unwrap();
+    let expected = cnrrt_grid::io::load_map(&map)
+        .unwrap()
+        .inflate(1.0)
+        .unwrap();
+    assert_eq!(written, expected);
+}
+
+#[test]
+fn bad_input_is_one_line_and_non_zero() {
+    let dir = scratch("errors");
+    let missing = dir.join("nope.png");
+    assert_one_line_error(
+        &cnrrt(&["info", "--map", missing.to_str().unwrap()]),
+        "nope.png",
+    );
+
+    let empty = dir.join("empty.png");
+    std::fs::write(&empty, b"").unwrap();
+    assert_one_line_error(
+        &cnrrt(&["info", "--map", empty.to_str().unwrap()]),
+        "empty.png",
+    );
+
+    let garbage = dir.join("garbage.map");
+    std::fs::write(&garbage, b"type octile\nheight 2\nwidth 2\nmap\n..\n").unwrap();
+    assert_one_line_error(
+        &cnrrt(&["info", "--map", garbage.to_str().unwrap()]),
+        "garbage.map",
+    );
+
+    assert_one_line_error(
+        &cnrrt(&["info", "--map", dir.to_str().unwrap()]),
+        dir.file_name().unwrap().to_str().unwrap(),
+    );
+
+    let map = write_ascii_map(&dir);
+    let map = map.to_str().unwrap();
+    assert_one_line_error(&cnrrt(&["info", "--map", map, "--margin", "-2"]), "-2");
+    assert_one_line_error(&cnrrt(&["info", "--map", map, "--margin", "NaN"]), "NaN");
+    assert_one_line_error(&cnrrt(&["info", "--map", map, "--margin", "abc"]), "abc");
+    let bad_ext = dir.join("out.txt");
+    assert_one_line_error(
+        &cnrrt(&["inflate", "--map", map, "--out", bad_ext.to_str().unwrap()]),
+        "out.txt",
+    );
+    assert_one_line_error(&cnrrt(&["frobnicate"]), "frobnicate");
+    assert_one_line_error(&cnrrt(&["info"]), "--map");
+}
