@@ -12,6 +12,7 @@
 #![deny(missing_docs)]
 
 pub use cnrrt_core as core;
+pub use cnrrt_corners as corners;
 pub use cnrrt_grid as grid;
 
 /// The README's Rust examples, compiled and run as doctests so the README stays true.

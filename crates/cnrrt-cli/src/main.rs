@@ -2,8 +2,12 @@
 //!
 //! Every failure prints one line on stderr and exits non-zero; nothing panics.
 use clap::{Parser, Subcommand};
+use cnrrt_corners::convex_corners;
+use cnrrt_corners::generate::{
+    Density, GeneratorOptions, Scenario, benchmark_set, generate_map, scenarios_to_json,
+};
 use cnrrt_grid::{DEFAULT_MARGIN, OccupancyGrid, io};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 #[derive(Parser)]
@@ -43,6 +47,42 @@ enum Command {
         #[arg(long)]
         out: PathBuf,
     },
+    /// Print the convex corners of the map inflated by the margin (row-major).
+    Corners {
+        /// Map file to read.
+        #[arg(long)]
+        map: PathBuf,
+        /// Safety margin r_c in cells.
+        #[arg(long, default_value_t = DEFAULT_MARGIN)]
+        margin: f64,
+        /// Print `{"margin": R, "corners": [[x, y], ...]}` instead of one `x,y` per line.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Generate a seeded 224x224 benchmark-style map (and optionally its scenario file).
+    Generate {
+        /// sparse, medium or hard.
+        #[arg(long)]
+        density: Density,
+        /// Seed: the same seed gives the same map on any machine.
+        #[arg(long)]
+        seed: u64,
+        /// Output image (.png or .pgm; any map format works).
+        #[arg(long)]
+        out: PathBuf,
+        /// Also write a scenarios JSON array with this map's start, goal and margin.
+        #[arg(long)]
+        scenario: Option<PathBuf>,
+        /// Safety margin r_c the start and goal must be valid under.
+        #[arg(long, default_value_t = DEFAULT_MARGIN)]
+        margin: f64,
+    },
+    /// Regenerate the 18 benchmark maps and scenarios.json into a folder (fixtures/maps).
+    Fixtures {
+        /// Output folder.
+        #[arg(long, default_value = "fixtures/maps")]
+        out: PathBuf,
+    },
 }
 
 /// A failure to report: one line, exit status 1.
@@ -52,6 +92,38 @@ impl<E: std::fmt::Display> From<E> for Failure {
     fn from(e: E) -> Self {
         Failure(e.to_string())
     }
+}
+
+/// `file` relative to the folder of `anchor` when it lies below it, else as given.
+fn relative_to(file: &Path, anchor: &Path) -> String {
+    let base = anchor.parent().unwrap_or(Path::new(""));
+    file.strip_prefix(base)
+        .unwrap_or(file)
+        .to_string_lossy()
+        .replace('\\', "/")
+}
+
+fn write_json(path: &Path, scenarios: &[Scenario]) -> Result<(), Failure> {
+    std::fs::write(path, scenarios_to_json(scenarios))
+        .map_err(|e| Failure(format!("{}: cannot write: {e}", path.display())))
+}
+
+/// Writes the benchmark set into `dir` (SPEC.md "Scenario files").
+fn write_fixtures(dir: &Path) -> Result<Vec<Scenario>, Failure> {
+    let options = GeneratorOptions::default();
+    let mut scenarios = Vec::new();
+    for (density, seed, name) in benchmark_set() {
+        let map = generate_map(density, seed, &options)?;
+        let path = dir.join(&name);
+        if let Some(parent) = path.parent() {
+            std::fs::create_dir_all(parent)
+                .map_err(|e| Failure(format!("{}: cannot create: {e}", parent.display())))?;
+        }
+        io::save_map(&map.raw, &path)?;
+        scenarios.push(map.scenario(name));
+    }
+    write_json(&dir.join("scenarios.json"), &scenarios)?;
+    Ok(scenarios)
 }
 
 fn load(path: &PathBuf) -> Result<OccupancyGrid, Failure> {
@@ -93,6 +165,61 @@ fn run(cli: Cli) -> Result<(), Failure> {
         Command::Inflate { map, margin, out } => {
             let grid = load(&map)?.inflate(margin)?;
             io::save_map(&grid, &out)?;
+            Ok(())
+        }
+        Command::Corners { map, margin, json } => {
+            let grid = load(&map)?.inflate(margin)?;
+            let corners = convex_corners(&grid);
+            if json {
+                let points: Vec<[f64; 2]> =
+                    corners.iter().map(|c| [c.point().x, c.point().y]).collect();
+                println!(
+                    "{}",
+                    serde_json::json!({ "margin": margin, "corners": points })
+                );
+            } else {
+                let mut out = String::with_capacity(corners.len() * 8);
+                for c in &corners {
+                    out.push_str(&format!("{},{}\n", c.col, c.row));
+                }
+                print!("{out}");
+            }
+            Ok(())
+        }
+        Command::Generate {
+            density,
+            seed,
+            out,
+            scenario,
+            margin,
+        } => {
+            let options = GeneratorOptions {
+                margin,
+                ..GeneratorOptions::default()
+            };
+            let map = generate_map(density, seed, &options)?;
+            io::save_map(&map.raw, &out)?;
+            if let Some(path) = scenario {
+                let name = relative_to(&out, &path);
+                write_json(&path, &[map.scenario(name)])?;
+            }
+            println!(
+                "{}: {density} seed {seed}, start {},{} goal {},{}",
+                out.display(),
+                map.start.x,
+                map.start.y,
+                map.goal.x,
+                map.goal.y
+            );
+            Ok(())
+        }
+        Command::Fixtures { out } => {
+            let scenarios = write_fixtures(&out)?;
+            println!(
+                "{}: {} maps and scenarios.json",
+                out.display(),
+                scenarios.len()
+            );
             Ok(())
         }
     }

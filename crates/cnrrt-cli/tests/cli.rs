@@ -141,3 +141,115 @@ fn bad_input_is_one_line_and_non_zero() {
     assert_one_line_error(&cnrrt(&["frobnicate"]), "frobnicate");
     assert_one_line_error(&cnrrt(&["info"]), "--map");
 }
+
+#[test]
+fn corners_json_lists_the_rule_s_cells_in_spec_coordinates() {
+    let dir = scratch("corners");
+    // 12 wide, 8 high; a 2×3 block at rows 3..5, cols 4..7: corners at the 4 diagonal cells.
+    let grid = cnrrt_grid::OccupancyGrid::from_fn(12, 8, |r, c| {
+        (3..5).contains(&r) && (4..7).contains(&c)
+    })
+    .unwrap();
+    let path = dir.join("block.map");
+    cnrrt_grid::io::save_map(&grid, &path).unwrap();
+    let out = cnrrt(&[
+        "corners",
+        "--map",
+        path.to_str().unwrap(),
+        "--margin",
+        "0",
+        "--json",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["margin"], 0.0);
+    // Row-major order; each point is [x = col, y = row].
+    let expected = serde_json::json!([[3.0, 2.0], [7.0, 2.0], [3.0, 5.0], [7.0, 5.0]]);
+    assert_eq!(v["corners"], expected);
+
+    let text = cnrrt(&["corners", "--map", path.to_str().unwrap(), "--margin", "0"]);
+    assert_eq!(
+        String::from_utf8(text.stdout).unwrap(),
+        "3,2\n7,2\n3,5\n7,5\n"
+    );
+    assert_one_line_error(
+        &cnrrt(&["corners", "--map", path.to_str().unwrap(), "--margin", "-1"]),
+        "-1",
+    );
+}
+
+#[test]
+fn generate_writes_the_map_and_its_scenario() {
+    let dir = scratch("generate");
+    let png = dir.join("maps").join("h.png");
+    std::fs::create_dir_all(png.parent().unwrap()).unwrap();
+    let json = dir.join("scen.json");
+    let args = |p: &Path, j: &Path| {
+        cnrrt(&[
+            "generate",
+            "--density",
+            "hard",
+            "--seed",
+            "42",
+            "--out",
+            p.to_str().unwrap(),
+            "--scenario",
+            j.to_str().unwrap(),
+        ])
+    };
+    let out = args(&png, &json);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let first = std::fs::read(&png).unwrap();
+    // Same seed, same bytes.
+    assert!(args(&png, &json).status.success());
+    assert_eq!(std::fs::read(&png).unwrap(), first);
+
+    let scen: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    assert_eq!(scen[0]["map"], "maps/h.png");
+    assert_eq!(scen[0]["density"], "hard");
+    assert_eq!(scen[0]["margin"], 2.0);
+    let raw = cnrrt_grid::io::load_map(&png).unwrap();
+    let planning = raw.inflate(2.0).unwrap();
+    use cnrrt_core::Validity;
+    let pt = |k: &str| {
+        cnrrt_core::Point::new(
+            scen[0][k][0].as_f64().unwrap(),
+            scen[0][k][1].as_f64().unwrap(),
+        )
+    };
+    assert!(planning.is_valid_point(&pt("start")) && planning.is_valid_point(&pt("goal")));
+
+    assert_one_line_error(
+        &cnrrt(&[
+            "generate",
+            "--density",
+            "dense",
+            "--seed",
+            "1",
+            "--out",
+            "x.png",
+        ]),
+        "dense",
+    );
+    assert_one_line_error(
+        &cnrrt(&[
+            "generate",
+            "--density",
+            "hard",
+            "--seed",
+            "-1",
+            "--out",
+            "x.png",
+        ]),
+        "-1",
+    );
+}

@@ -17,11 +17,13 @@
 
 mod geometry;
 mod metrics;
+mod rng;
 mod solution;
 mod validity;
 
 pub use geometry::{Bounds, Point, Problem, ProblemError};
 pub use metrics::{path_length, path_smoothness, wrap_angle};
+pub use rng::SeededRng;
 pub use solution::{Solution, StopReason};
 pub use validity::Validity;
 

@@ -26,9 +26,11 @@ mod error;
 mod grid;
 mod inflate;
 pub mod io;
+mod reach;
 mod segment;
 
 pub use error::{GridError, MapError, MapErrorKind};
 pub use grid::{MAX_CELLS, OccupancyGrid};
 pub use inflate::{DEFAULT_MARGIN, inflate, squared_distance_transform};
+pub use reach::Regions;
 pub use segment::segment_cells;
