@@ -15,15 +15,24 @@
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]
 
+mod config_error;
 mod geometry;
 mod metrics;
 mod rng;
+mod rrt_star;
+mod sampler;
 mod solution;
 mod validity;
 
+pub use config_error::ConfigError;
 pub use geometry::{Bounds, Point, Problem, ProblemError};
 pub use metrics::{path_length, path_smoothness, wrap_angle};
 pub use rng::SeededRng;
+pub use rrt_star::{Control, EarlyStop, Progress, RrtStar, RrtStarConfig, shortcut_path};
+pub use sampler::{
+    ConvexHybrid, CornerSets, Ellipse, Informed, MAX_TRIES, Mixture, Neural, NeuralInformed,
+    PointSet, SampleContext, Sampler, Uniform,
+};
 pub use solution::{Solution, StopReason};
 pub use validity::Validity;
 

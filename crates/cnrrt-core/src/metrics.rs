@@ -53,7 +53,7 @@ pub fn path_smoothness(path: &[Point]) -> f64 {
         if d.x == 0.0 && d.y == 0.0 {
             continue;
         }
-        let theta = d.y.atan2(d.x);
+        let theta = libm::atan2(d.y, d.x);
         if let Some(prev) = previous {
             total += wrap_angle(theta - prev).abs();
         }

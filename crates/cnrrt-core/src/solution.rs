@@ -56,6 +56,12 @@ pub struct Solution {
     pub cost_trace: Vec<f64>,
     /// Why the planner stopped.
     pub stop_reason: StopReason,
+    /// The length before shortcutting, when the planner shortcut the path.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub unshortened_length: Option<f64>,
+    /// The search tree's edges, when the planner was asked to keep them (for pictures).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub tree: Vec<[Point; 2]>,
 }
 
 impl Solution {
@@ -74,6 +80,8 @@ impl Solution {
             first_solution_iteration: None,
             cost_trace: Vec::new(),
             stop_reason: StopReason::MaxIterations,
+            unshortened_length: None,
+            tree: Vec::new(),
         }
     }
 
@@ -88,6 +96,8 @@ impl Solution {
             first_solution_iteration: None,
             cost_trace: Vec::new(),
             stop_reason: StopReason::MaxIterations,
+            unshortened_length: None,
+            tree: Vec::new(),
         }
     }
 

@@ -27,6 +27,7 @@ mod grid;
 mod inflate;
 pub mod io;
 mod reach;
+pub mod reference;
 mod segment;
 
 pub use error::{GridError, MapError, MapErrorKind};

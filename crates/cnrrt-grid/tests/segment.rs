@@ -144,7 +144,7 @@ fn long_segments_in_general_position_match_brute_force() {
 fn arbitrary_floats_agree_with_a_robust_reference() {
     // Random non-dyadic coordinates: compare touched cells against a separating-axis test with
     // an adaptive-precision orientation predicate (different algorithm, exact predicate).
-    use robust::{Coord, orient2d};
+    use cnrrt_grid::reference::segment_touches_cell;
     let mut state = 12345u64;
     let mut next = || {
         state = state
@@ -158,25 +158,7 @@ fn arbitrary_floats_agree_with_a_robust_reference() {
         let mut expected = Vec::new();
         for r in -1..=21i64 {
             for c in -1..=21i64 {
-                let (lx, hx, ly, hy) = (
-                    c as f64 - 0.5,
-                    c as f64 + 0.5,
-                    r as f64 - 0.5,
-                    r as f64 + 0.5,
-                );
-                if a.x.max(b.x) < lx || a.x.min(b.x) > hx || a.y.max(b.y) < ly || a.y.min(b.y) > hy
-                {
-                    continue;
-                }
-                let s = [(lx, ly), (lx, hy), (hx, ly), (hx, hy)].map(|(x, y)| {
-                    orient2d(
-                        Coord { x: a.x, y: a.y },
-                        Coord { x: b.x, y: b.y },
-                        Coord { x, y },
-                    )
-                    .signum()
-                });
-                if !(s.iter().all(|&v| v > 0.0) || s.iter().all(|&v| v < 0.0)) {
+                if segment_touches_cell(&a, &b, r, c) {
                     expected.push((r, c));
                 }
             }
