@@ -15,6 +15,9 @@ pub use cnrrt_core as core;
 pub use cnrrt_corners as corners;
 pub use cnrrt_grid as grid;
 
+mod planners;
+pub use planners::{PlanError, PlannerKind, Query, plan};
+
 /// The README's Rust examples, compiled and run as doctests so the README stays true.
 #[cfg(doctest)]
 #[doc = include_str!("../README.md")]

@@ -2,11 +2,13 @@
 //!
 //! Every failure prints one line on stderr and exits non-zero; nothing panics.
 use clap::{Parser, Subcommand};
+use cnrrt::core::Point;
+use cnrrt::{PlannerKind, Query, plan};
 use cnrrt_corners::convex_corners;
 use cnrrt_corners::generate::{
     Density, GeneratorOptions, Scenario, benchmark_set, generate_map, scenarios_to_json,
 };
-use cnrrt_grid::{DEFAULT_MARGIN, OccupancyGrid, io};
+use cnrrt_grid::{DEFAULT_MARGIN, Mask, OccupancyGrid, io};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -29,7 +31,7 @@ enum Command {
         #[arg(long)]
         map: PathBuf,
         /// Safety margin r_c in cells.
-        #[arg(long)]
+        #[arg(long, allow_negative_numbers = true)]
         margin: Option<f64>,
         /// Print one JSON object instead of text.
         #[arg(long)]
@@ -41,7 +43,7 @@ enum Command {
         #[arg(long)]
         map: PathBuf,
         /// Safety margin r_c in cells.
-        #[arg(long, default_value_t = DEFAULT_MARGIN)]
+        #[arg(long, default_value_t = DEFAULT_MARGIN, allow_negative_numbers = true)]
         margin: f64,
         /// Output file; its extension picks the format (.png, .pgm, .map, .yaml).
         #[arg(long)]
@@ -53,7 +55,7 @@ enum Command {
         #[arg(long)]
         map: PathBuf,
         /// Safety margin r_c in cells.
-        #[arg(long, default_value_t = DEFAULT_MARGIN)]
+        #[arg(long, default_value_t = DEFAULT_MARGIN, allow_negative_numbers = true)]
         margin: f64,
         /// Print `{"margin": R, "corners": [[x, y], ...]}` instead of one `x,y` per line.
         #[arg(long)]
@@ -65,7 +67,7 @@ enum Command {
         #[arg(long)]
         density: Density,
         /// Seed: the same seed gives the same map on any machine.
-        #[arg(long)]
+        #[arg(long, allow_negative_numbers = true)]
         seed: u64,
         /// Output image (.png or .pgm; any map format works).
         #[arg(long)]
@@ -74,8 +76,49 @@ enum Command {
         #[arg(long)]
         scenario: Option<PathBuf>,
         /// Safety margin r_c the start and goal must be valid under.
-        #[arg(long, default_value_t = DEFAULT_MARGIN)]
+        #[arg(long, default_value_t = DEFAULT_MARGIN, allow_negative_numbers = true)]
         margin: f64,
+    },
+    /// Plan a path and print it (SPEC "Command-line contract").
+    Plan {
+        /// Map file to read.
+        #[arg(long)]
+        map: PathBuf,
+        /// Start as X,Y in cells (x along columns, y along rows).
+        #[arg(long, value_parser = parse_xy, allow_hyphen_values = true)]
+        start: [f64; 2],
+        /// Goal as X,Y in cells.
+        #[arg(long, value_parser = parse_xy, allow_hyphen_values = true)]
+        goal: [f64; 2],
+        /// rrt-star, informed-rrt-star, neural-rrt-star, neural-informed-rrt-star,
+        /// convex-neural-rrt-star or lta-star.
+        #[arg(long)]
+        planner: PlannerKind,
+        /// Safety margin r_c in cells.
+        #[arg(long, default_value_t = DEFAULT_MARGIN, allow_negative_numbers = true)]
+        margin: f64,
+        /// Seed of the random stream: the same seed gives the same path on any machine.
+        #[arg(long, default_value_t = 0, allow_negative_numbers = true)]
+        seed: u64,
+        /// Predicted region for the learned planners: a PNG/PGM the size of the map, light
+        /// pixels (>= 128) predicted.
+        #[arg(long)]
+        mask: Option<PathBuf>,
+        /// Iterations N_iter (paper: 1000).
+        #[arg(long, allow_negative_numbers = true)]
+        iterations: Option<usize>,
+        /// Step eta (paper: 5).
+        #[arg(long, allow_negative_numbers = true)]
+        step: Option<f64>,
+        /// Neighbour radius r_near (paper: 7).
+        #[arg(long, allow_negative_numbers = true)]
+        radius: Option<f64>,
+        /// Shortcut the path after planning (off in the paper).
+        #[arg(long)]
+        shortcut: bool,
+        /// Print one JSON object.
+        #[arg(long)]
+        json: bool,
     },
     /// Regenerate the 18 benchmark maps and scenarios.json into a folder (fixtures/maps).
     Fixtures {
@@ -92,6 +135,24 @@ impl<E: std::fmt::Display> From<E> for Failure {
     fn from(e: E) -> Self {
         Failure(e.to_string())
     }
+}
+
+/// `X,Y` as two finite numbers.
+fn parse_xy(text: &str) -> Result<[f64; 2], String> {
+    let parts: Vec<&str> = text.split(',').map(str::trim).collect();
+    let expected = "expected X,Y (two numbers, x along columns, y along rows)";
+    let [x, y] = parts.as_slice() else {
+        return Err(format!("{text:?}: {expected}"));
+    };
+    let num = |v: &str| {
+        v.parse::<f64>()
+            .map_err(|_| format!("{text:?}: {expected}"))
+    };
+    let (x, y) = (num(x)?, num(y)?);
+    if !(x.is_finite() && y.is_finite()) {
+        return Err(format!("{text:?}: {expected}, both finite"));
+    }
+    Ok([x, y])
 }
 
 /// `file` relative to the folder of `anchor` when it lies below it, else as given.
@@ -211,6 +272,67 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 map.goal.x,
                 map.goal.y
             );
+            Ok(())
+        }
+        Command::Plan {
+            map,
+            start,
+            goal,
+            planner,
+            margin,
+            seed,
+            mask,
+            iterations,
+            step,
+            radius,
+            shortcut,
+            json,
+        } => {
+            let raw = load(&map)?;
+            let query = Query::new(
+                raw,
+                margin,
+                Point::new(start[0], start[1]),
+                Point::new(goal[0], goal[1]),
+            )?;
+            let mask = mask.map(Mask::load).transpose()?;
+            let mut config = planner.paper_config();
+            config.max_iterations = iterations.unwrap_or(config.max_iterations);
+            config.step = step.unwrap_or(config.step);
+            config.radius = radius.unwrap_or(config.radius);
+            config.shortcut = shortcut;
+            let s = plan(planner, &query, mask.as_ref(), &config, seed)?;
+            let finite = |v: f64| v.is_finite().then_some(v);
+            if json {
+                let path: Vec<[f64; 2]> = s.path.iter().map(|p| [p.x, p.y]).collect();
+                let out = serde_json::json!({
+                    "planner": planner.name(),
+                    "map": map.display().to_string(),
+                    "margin": margin,
+                    "seed": seed,
+                    "start": start,
+                    "goal": goal,
+                    "success": s.is_success(),
+                    "path": path,
+                    "length": finite(s.length),
+                    "smoothness": finite(s.smoothness),
+                    "time_s": s.elapsed.as_secs_f64(),
+                    "iterations": s.iterations,
+                });
+                println!("{out}");
+            } else {
+                println!("planner: {planner}");
+                println!("success: {}", s.is_success());
+                if s.is_success() {
+                    println!("length: {:.3}", s.length);
+                    println!("smoothness: {:.3}", s.smoothness);
+                    let pts: Vec<String> =
+                        s.path.iter().map(|p| format!("{},{}", p.x, p.y)).collect();
+                    println!("path: {}", pts.join(" "));
+                }
+                println!("iterations: {}", s.iterations);
+                println!("time: {:.6} s", s.elapsed.as_secs_f64());
+            }
             Ok(())
         }
         Command::Fixtures { out } => {

@@ -130,7 +130,10 @@ fn bad_input_is_one_line_and_non_zero() {
 
     let map = write_ascii_map(&dir);
     let map = map.to_str().unwrap();
-    assert_one_line_error(&cnrrt(&["info", "--map", map, "--margin", "-2"]), "-2");
+    assert_one_line_error(
+        &cnrrt(&["info", "--map", map, "--margin", "-2"]),
+        "safety margin -2",
+    );
     assert_one_line_error(&cnrrt(&["info", "--map", map, "--margin", "NaN"]), "NaN");
     assert_one_line_error(&cnrrt(&["info", "--map", map, "--margin", "abc"]), "abc");
     let bad_ext = dir.join("out.txt");
@@ -252,4 +255,229 @@ fn generate_writes_the_map_and_its_scenario() {
         ]),
         "-1",
     );
+}
+
+fn fixture(name: &str) -> String {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../fixtures/maps")
+        .join(name)
+        .to_string_lossy()
+        .into_owned()
+}
+
+#[test]
+fn plan_prints_the_spec_json_and_is_reproducible() {
+    let map = fixture("hard/map1.png");
+    let run = |seed: &str| {
+        cnrrt(&[
+            "plan",
+            "--map",
+            &map,
+            "--start",
+            "82,26",
+            "--goal",
+            "206,116",
+            "--planner",
+            "rrt-star",
+            "--seed",
+            seed,
+            "--json",
+        ])
+    };
+    let out = run("3");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let keys: Vec<&str> = v.as_object().unwrap().keys().map(String::as_str).collect();
+    let mut expected = vec![
+        "planner",
+        "map",
+        "margin",
+        "seed",
+        "start",
+        "goal",
+        "success",
+        "path",
+        "length",
+        "smoothness",
+        "time_s",
+        "iterations",
+    ];
+    expected.sort();
+    let mut keys_sorted = keys.clone();
+    keys_sorted.sort();
+    assert_eq!(keys_sorted, expected);
+    assert_eq!(v["planner"], "rrt-star");
+    assert_eq!(v["margin"], 2.0);
+    assert_eq!(v["seed"], 3);
+    assert_eq!(v["iterations"], 1000);
+    assert_eq!(v["start"], serde_json::json!([82.0, 26.0]));
+    assert_eq!(v["success"], true);
+    let path: Vec<cnrrt_core::Point> = v["path"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| cnrrt_core::Point::new(p[0].as_f64().unwrap(), p[1].as_f64().unwrap()))
+        .collect();
+    assert_eq!(path.first(), Some(&cnrrt_core::Point::new(82.0, 26.0)));
+    assert_eq!(path.last(), Some(&cnrrt_core::Point::new(206.0, 116.0)));
+    let planning = cnrrt_grid::io::load_map(&map)
+        .unwrap()
+        .inflate(2.0)
+        .unwrap();
+    assert!(cnrrt_grid::reference::is_valid_path_brute_force(
+        &planning, &path
+    ));
+    assert!((v["length"].as_f64().unwrap() - cnrrt_core::path_length(&path)).abs() < 1e-9);
+    // Same seed, same path; the flags override the paper's parameters.
+    let again: serde_json::Value = serde_json::from_slice(&run("3").stdout).unwrap();
+    assert_eq!(again["path"], v["path"]);
+    let short = cnrrt(&[
+        "plan",
+        "--map",
+        &map,
+        "--start",
+        "82,26",
+        "--goal",
+        "206,116",
+        "--planner",
+        "informed-rrt-star",
+        "--iterations",
+        "50",
+        "--step",
+        "3",
+        "--radius",
+        "4",
+        "--json",
+    ]);
+    let s: serde_json::Value = serde_json::from_slice(&short.stdout).unwrap();
+    assert_eq!(s["iterations"], 50);
+}
+
+#[test]
+fn plan_failures_and_bad_arguments() {
+    let dir = scratch("plan");
+    // A wall splits the map: the goal is unreachable, success is false and the exit is 0.
+    let grid = cnrrt_grid::OccupancyGrid::from_fn(40, 20, |_, c| c == 20).unwrap();
+    let map = dir.join("split.png");
+    cnrrt_grid::io::save_map(&grid, &map).unwrap();
+    let map = map.to_str().unwrap();
+    let out = cnrrt(&[
+        "plan",
+        "--map",
+        map,
+        "--start",
+        "3,10",
+        "--goal",
+        "36,10",
+        "--planner",
+        "rrt-star",
+        "--margin",
+        "0",
+        "--iterations",
+        "300",
+        "--json",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["success"], false);
+    assert_eq!(v["path"], serde_json::json!([]));
+    assert_eq!(v["iterations"], 300);
+
+    let base = [
+        "plan",
+        "--map",
+        map,
+        "--planner",
+        "rrt-star",
+        "--margin",
+        "0",
+    ];
+    let with = |extra: &[&str]| {
+        let mut args = base.to_vec();
+        args.extend_from_slice(extra);
+        cnrrt(&args)
+    };
+    assert_one_line_error(&with(&["--start", "20,10", "--goal", "36,10"]), "start");
+    assert_one_line_error(&with(&["--start", "3,10", "--goal", "99,10"]), "goal");
+    assert_one_line_error(&with(&["--start", "NaN,1", "--goal", "36,10"]), "NaN");
+    assert_one_line_error(&with(&["--start", "3", "--goal", "36,10"]), "X,Y");
+    assert_one_line_error(
+        &with(&["--start", "3,10", "--goal", "36,10", "--step", "0"]),
+        "step",
+    );
+    assert_one_line_error(
+        &with(&["--start", "3,10", "--goal", "36,10", "--radius", "-1"]),
+        "radius",
+    );
+    assert_one_line_error(
+        &with(&["--start", "3,10", "--goal", "36,10", "--iterations", "0"]),
+        "iterations",
+    );
+    let out = cnrrt(&[
+        "plan",
+        "--map",
+        map,
+        "--start",
+        "3,10",
+        "--goal",
+        "16,10",
+        "--planner",
+        "convex-neural-rrt-star",
+        "--margin",
+        "0",
+    ]);
+    assert_one_line_error(&out, "predicted region");
+}
+
+#[test]
+fn plan_with_a_mask_runs_the_learned_planners() {
+    let dir = scratch("mask");
+    let map = fixture("sparse/map1.png");
+    let raw = cnrrt_grid::io::load_map(&map).unwrap();
+    // A band along the straight line from start to goal: a crude but valid prediction.
+    let (s, g) = ((0.0, 82.0), (204.0, 6.0));
+    let mask = cnrrt_grid::Mask::from_fn(raw.width(), raw.height(), |r, c| {
+        let (px, py) = (c as f64 - s.0, r as f64 - s.1);
+        let (dx, dy) = (g.0 - s.0, g.1 - s.1);
+        let t = ((px * dx + py * dy) / (dx * dx + dy * dy)).clamp(0.0, 1.0);
+        (px - t * dx).hypot(py - t * dy) <= 8.0
+    })
+    .unwrap();
+    let mask_path = dir.join("mask.png");
+    std::fs::write(&mask_path, mask.encode_png().unwrap()).unwrap();
+    for planner in [
+        "neural-rrt-star",
+        "neural-informed-rrt-star",
+        "convex-neural-rrt-star",
+    ] {
+        let out = cnrrt(&[
+            "plan",
+            "--map",
+            &map,
+            "--start",
+            "0,82",
+            "--goal",
+            "204,6",
+            "--planner",
+            planner,
+            "--mask",
+            mask_path.to_str().unwrap(),
+            "--json",
+        ]);
+        assert!(
+            out.status.success(),
+            "{planner}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        assert_eq!(v["success"], true, "{planner}");
+    }
 }

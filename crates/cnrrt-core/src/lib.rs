@@ -17,6 +17,7 @@
 
 mod config_error;
 mod geometry;
+mod index;
 mod metrics;
 mod rng;
 mod rrt_star;

@@ -1,11 +1,10 @@
 //! RRT* (Karaman & Frazzoli 2011) as the paper runs it (§3.2, §3.6.1, §4.1), generic over
 //! the validity oracle and the sampler.
+use crate::index::NodeIndex;
 use crate::{
     ConfigError, Point, Problem, ProblemError, SampleContext, Sampler, SeededRng, Solution,
     StopReason, Validity,
 };
-use rstar::RTree;
-use rstar::primitives::GeomWithData;
 use std::time::{Duration, Instant};
 
 /// The paper's early stopping (§3.6.1): stop once a solution exists and
@@ -186,8 +185,6 @@ pub struct RrtStar {
     config: RrtStarConfig,
 }
 
-type Entry = GeomWithData<[f64; 2], u32>;
-
 const NO_NODE: u32 = u32::MAX;
 
 /// The search tree: positions, costs, parents and an intrusive child list (so a cost change
@@ -198,18 +195,18 @@ struct Tree {
     parent: Vec<u32>,
     first_child: Vec<u32>,
     next_sibling: Vec<u32>,
-    index: RTree<Entry>,
+    index: NodeIndex,
 }
 
 impl Tree {
-    fn new(root: Point, capacity: usize) -> Self {
+    fn new(root: Point, index: NodeIndex, capacity: usize) -> Self {
         let mut t = Self {
             points: Vec::with_capacity(capacity),
             cost: Vec::with_capacity(capacity),
             parent: Vec::with_capacity(capacity),
             first_child: Vec::with_capacity(capacity),
             next_sibling: Vec::with_capacity(capacity),
-            index: RTree::new(),
+            index,
         };
         t.push(root, NO_NODE, 0.0);
         t
@@ -230,26 +227,17 @@ impl Tree {
             self.next_sibling[id as usize] = self.first_child[parent as usize];
             self.first_child[parent as usize] = id;
         }
-        self.index.insert(Entry::new([p.x, p.y], id));
+        self.index.insert(id, &p);
         id
     }
 
     fn nearest(&self, p: &Point) -> u32 {
-        self.index
-            .nearest_neighbor([p.x, p.y])
-            .map(|e| e.data)
-            .unwrap_or(0)
+        self.index.nearest(p).unwrap_or(0)
     }
 
-    /// Ids within `r` of `p`, in ascending id order (deterministic whatever the index does).
+    /// Ids within `r` of `p`, in ascending id order.
     fn near(&self, p: &Point, r: f64, out: &mut Vec<u32>) {
-        out.clear();
-        out.extend(
-            self.index
-                .locate_within_distance([p.x, p.y], r * r)
-                .map(|e| e.data),
-        );
-        out.sort_unstable();
+        self.index.near(p, r, out);
     }
 
     /// Moves `node` under `new_parent` with cost `new_cost`, and shifts every descendant's
@@ -401,7 +389,9 @@ impl RrtStar {
             return Ok(s.with_stop_reason(StopReason::FirstSolution));
         }
 
-        let mut tree = Tree::new(start, cfg.max_iterations.min(1 << 20) + 1);
+        let capacity = cfg.max_iterations.min(1 << 20) + 1;
+        let index = NodeIndex::new(&problem.bounds, cfg.radius, capacity);
+        let mut tree = Tree::new(start, index, capacity);
         let mut goal_parents: Vec<u32> = Vec::new();
         if nalgebra::distance(&start, &goal) <= cfg.radius
             && validity.is_valid_segment(&start, &goal)

@@ -235,6 +235,17 @@ pub fn partition_corners(
     }
 }
 
+impl From<CornerPartition> for cnrrt_core::CornerSets {
+    /// The point sets the Convex-Neural sampler ([`cnrrt_core::ConvexHybrid`]) draws from.
+    fn from(p: CornerPartition) -> Self {
+        cnrrt_core::CornerSets {
+            predicted: p.predicted,
+            inside: p.inside,
+            outside: p.outside,
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

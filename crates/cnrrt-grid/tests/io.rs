@@ -252,3 +252,14 @@ proptest! {
         }
     }
 }
+
+#[test]
+fn masks_round_trip_and_bad_masks_are_errors() {
+    let m = cnrrt_grid::Mask::from_fn(7, 5, |r, c| (r + c) % 3 == 0).unwrap();
+    let png = m.encode_png().unwrap();
+    assert_eq!(cnrrt_grid::Mask::parse_image(&png).unwrap(), m);
+    assert!(cnrrt_grid::Mask::parse_image(b"not an image").is_err());
+    assert!(cnrrt_grid::Mask::from_values(3, 3, vec![true; 8]).is_err());
+    let err = cnrrt_grid::Mask::load("/nonexistent/mask.png").unwrap_err();
+    assert!(err.to_string().contains("mask.png"));
+}

@@ -15,7 +15,7 @@
 //!     assert_eq!(io::load_map(&path).unwrap(), grid);
 //! }
 //! ```
-mod image_file;
+pub(crate) mod image_file;
 mod movingai;
 mod ros;
 

@@ -1,0 +1,158 @@
+//! The conformance harness: every RRT*-family planner on every fixture map, each run checked
+//! with tools independent of the planner (SPEC.md's validity rule by brute force, the metrics
+//! recomputed, the trace's monotonicity, determinism).
+use cnrrt::core::{Point, Solution, path_length, path_smoothness};
+use cnrrt::corners::generate::Scenario;
+use cnrrt::grid::{Mask, OccupancyGrid, io, reference};
+use cnrrt::{PlannerKind, Query, plan};
+use std::collections::VecDeque;
+use std::path::PathBuf;
+
+fn fixtures() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("fixtures/maps")
+}
+
+fn queries() -> Vec<(String, Query)> {
+    let text = std::fs::read_to_string(fixtures().join("scenarios.json")).unwrap();
+    let scenarios: Vec<Scenario> = serde_json::from_str(&text).unwrap();
+    scenarios
+        .iter()
+        .map(|s| {
+            let raw = io::load_map(fixtures().join(&s.map)).unwrap();
+            let (start, goal) = (
+                Point::new(s.start[0], s.start[1]),
+                Point::new(s.goal[0], s.goal[1]),
+            );
+            (
+                s.map.clone(),
+                Query::new(raw, s.margin, start, goal).unwrap(),
+            )
+        })
+        .collect()
+}
+
+/// A stand-in prediction until the trained models exist: a band of radius 3 around a
+/// breadth-first grid path from start to goal (4-connected, so it follows free cells).
+fn band_mask(q: &Query) -> Mask {
+    let g = &q.planning;
+    let (w, h) = (g.width(), g.height());
+    let cell = |p: &Point| (p.y as usize, p.x as usize);
+    let (s, t) = (cell(&q.problem.start), cell(&q.problem.goal));
+    let mut prev = vec![usize::MAX; w * h];
+    let mut queue = VecDeque::from([s]);
+    prev[s.0 * w + s.1] = s.0 * w + s.1;
+    while let Some((r, c)) = queue.pop_front() {
+        if (r, c) == t {
+            break;
+        }
+        let next = [
+            (r.wrapping_sub(1), c),
+            (r + 1, c),
+            (r, c.wrapping_sub(1)),
+            (r, c + 1),
+        ];
+        for (rr, cc) in next {
+            if rr < h && cc < w && g.get(rr, cc) == Some(false) && prev[rr * w + cc] == usize::MAX {
+                prev[rr * w + cc] = r * w + c;
+                queue.push_back((rr, cc));
+            }
+        }
+    }
+    let mut on_path = vec![false; w * h];
+    let mut i = t.0 * w + t.1;
+    assert_ne!(prev[i], usize::MAX, "fixture goal unreachable");
+    while prev[i] != i {
+        on_path[i] = true;
+        i = prev[i];
+    }
+    Mask::from_fn(w, h, |r, c| {
+        (r.saturating_sub(3)..(r + 4).min(h))
+            .any(|rr| (c.saturating_sub(3)..(c + 4).min(w)).any(|cc| on_path[rr * w + cc]))
+    })
+    .unwrap()
+}
+
+fn check(name: &str, q: &Query, s: &Solution) {
+    assert_eq!(s.cost_trace.len(), s.iterations, "{name}");
+    assert!(
+        s.cost_trace.windows(2).all(|w| w[1] <= w[0]),
+        "{name}: trace increases"
+    );
+    if !s.is_success() {
+        assert!(s.path.is_empty() && s.length.is_infinite(), "{name}");
+        return;
+    }
+    let p = &s.path;
+    assert_eq!(p.first(), Some(&q.problem.start), "{name}: first point");
+    assert_eq!(p.last(), Some(&q.problem.goal), "{name}: last point");
+    assert!(
+        reference::is_valid_path_brute_force(&q.planning, p),
+        "{name}: invalid segment"
+    );
+    assert_eq!(s.length, path_length(p), "{name}");
+    assert_eq!(s.smoothness, path_smoothness(p), "{name}");
+    assert!(s.length >= q.problem.straight_line_distance(), "{name}");
+    let last = *s.cost_trace.last().unwrap();
+    assert!(
+        (last - s.length).abs() <= 1e-9 * s.length,
+        "{name}: trace {last} vs length {}",
+        s.length
+    );
+}
+
+#[test]
+fn every_planner_on_every_fixture_map_obeys_the_contract() {
+    let kinds = [
+        PlannerKind::RrtStar,
+        PlannerKind::InformedRrtStar,
+        PlannerKind::NeuralRrtStar,
+        PlannerKind::NeuralInformedRrtStar,
+        PlannerKind::ConvexNeuralRrtStar,
+    ];
+    let mut solved = [0usize; 5];
+    let queries = queries();
+    for (map, q) in &queries {
+        let mask = band_mask(q);
+        for (k, kind) in kinds.into_iter().enumerate() {
+            let config = kind.paper_config();
+            let name = format!("{kind} on {map}");
+            let a = plan(kind, q, Some(&mask), &config, 11).unwrap();
+            check(&name, q, &a);
+            let b = plan(kind, q, Some(&mask), &config, 11).unwrap();
+            assert_eq!(a.path, b.path, "{name}: same seed, different path");
+            assert_eq!(a.cost_trace, b.cost_trace, "{name}");
+            solved[k] += usize::from(a.is_success());
+        }
+    }
+    // The guided planners must solve every fixture with the stand-in prediction; the
+    // unguided ones most of them within the paper's 1000 iterations.
+    let n = queries.len();
+    assert!(
+        solved[2..].iter().all(|&s| s == n),
+        "guided successes {solved:?} of {n}"
+    );
+    assert!(
+        solved[..2].iter().all(|&s| s * 10 >= n * 7),
+        "unguided successes {solved:?} of {n}"
+    );
+}
+
+#[test]
+fn learned_planners_without_a_prediction_are_typed_errors() {
+    let (_, q) = queries().remove(0);
+    let config = PlannerKind::NeuralRrtStar.paper_config();
+    let err = plan(PlannerKind::NeuralRrtStar, &q, None, &config, 1).unwrap_err();
+    assert!(err.to_string().contains("predicted region"), "{err}");
+    let small = Mask::from_fn(10, 10, |_, _| true).unwrap();
+    let err = plan(
+        PlannerKind::ConvexNeuralRrtStar,
+        &q,
+        Some(&small),
+        &config,
+        1,
+    )
+    .unwrap_err();
+    assert!(err.to_string().contains("10x10"), "{err}");
+    assert!("rrt".parse::<PlannerKind>().is_err());
+    let _ = OccupancyGrid::new(1, 1);
+}
