@@ -14,6 +14,7 @@
 pub use cnrrt_core as core;
 pub use cnrrt_corners as corners;
 pub use cnrrt_grid as grid;
+pub use cnrrt_lta as lta;
 
 mod planners;
 pub use planners::{PlanError, PlannerKind, Query, plan};

@@ -247,7 +247,7 @@ pub fn plan(
             let sampler = ConvexHybrid::paper(CornerSets::from(parts));
             planner.plan(&query.problem, grid, &sampler, seed)?
         }
-        PlannerKind::LtaStar => return Err(PlanError::Unavailable(kind)),
+        PlannerKind::LtaStar => cnrrt_lta::lta_star(grid, &query.problem)?.solution,
     };
     solution.elapsed = started.elapsed();
     Ok(solution)

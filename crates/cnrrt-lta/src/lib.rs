@@ -1,0 +1,36 @@
+//! # cnrrt-lta
+//!
+//! Exact shortest paths that bend only at convex corners (SPEC.md's 3×3 rule) on an
+//! inflated occupancy grid, with SPEC.md's segment rule for every edge:
+//!
+//! - [`VisibilityGraph`]: every corner plus start and goal, an edge wherever the segment is
+//!   valid, and A* on it — the reference;
+//! - [`lta_star`]: LTA* (Zafar et al., *Autonomous Robots* 2021), an A* that never builds the
+//!   graph: it expands a node only toward corners at which a shortest path can turn (the
+//!   corner's obstacle cell lies inside the turn — the path wraps around it), and checks an
+//!   edge's visibility only when the search pops it.
+//!
+//! Both return the same length on every problem (tested on the fixture maps and thousands of
+//! generated problems). The optimal path's intermediate waypoints are the training labels of
+//! the learned planners ([`LtaSolution::waypoints`]).
+//!
+//! ```
+//! use cnrrt_core::{Point, Problem};
+//! use cnrrt_grid::OccupancyGrid;
+//! use cnrrt_lta::{lta_star, VisibilityGraph};
+//! // A wall with a gap at the bottom.
+//! let raw = OccupancyGrid::from_fn(30, 20, |r, c| (14..16).contains(&c) && r < 15).unwrap();
+//! let grid = raw.inflate(1.0).unwrap();
+//! let problem = Problem::new(Point::new(3.0, 3.0), Point::new(26.0, 3.0), grid.bounds()).unwrap();
+//! let lta = lta_star(&grid, &problem).unwrap();
+//! let full = VisibilityGraph::new(&grid, &problem).unwrap().shortest_path();
+//! assert!(lta.solution.is_success());
+//! assert!((lta.solution.length - full.solution.length).abs() < 1e-9);
+//! assert_eq!(lta.solution.path.first(), Some(&problem.start));
+//! ```
+#![forbid(unsafe_code)]
+#![deny(missing_docs)]
+
+mod search;
+
+pub use search::{LtaSolution, VisibilityGraph, lta_star, lta_star_with_corners};

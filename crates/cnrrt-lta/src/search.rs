@@ -1,0 +1,595 @@
+//! The visibility graph over convex corners, and LTA*.
+use cnrrt_core::{
+    ConfigError, Point, Problem, ProblemError, Solution, StopReason, Validity, shortcut_path,
+};
+use cnrrt_corners::{Cell, convex_corners};
+use cnrrt_grid::OccupancyGrid;
+use std::cmp::Ordering;
+use std::collections::BinaryHeap;
+use std::time::Instant;
+
+/// A search result: the common [`Solution`] (iterations = nodes expanded) and the optimal
+/// path's intermediate waypoints.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LtaSolution {
+    /// Path, length, smoothness, nodes expanded, time.
+    pub solution: Solution,
+    /// Corners in the graph (start and goal excluded).
+    pub corners: usize,
+}
+
+impl LtaSolution {
+    /// The optimal path's intermediate waypoints, start and goal excluded (empty when the
+    /// path is a straight segment or there is no path): the training labels of the
+    /// waypoint-region model.
+    ///
+    /// ```
+    /// use cnrrt_core::{Point, Problem};
+    /// use cnrrt_grid::OccupancyGrid;
+    /// let g = OccupancyGrid::from_fn(20, 20, |r, c| (5..15).contains(&r) && (8..12).contains(&c)).unwrap();
+    /// let p = Problem::new(Point::new(10.0, 1.0), Point::new(10.0, 18.0), g.bounds()).unwrap();
+    /// let s = cnrrt_lta::lta_star(&g, &p).unwrap();
+    /// assert_eq!(s.waypoints().len(), 2); // around one side of the block
+    /// ```
+    pub fn waypoints(&self) -> &[Point] {
+        let p = &self.solution.path;
+        if p.len() <= 2 {
+            &[]
+        } else {
+            &p[1..p.len() - 1]
+        }
+    }
+}
+
+/// Start and goal checked on `grid`; the corners other than start and goal as graph nodes.
+struct Nodes {
+    /// 0 = start, 1 = goal, then corners.
+    points: Vec<Point>,
+    /// For corners: the offset `(dx, dy)` of their one occupied neighbour.
+    obstacle: Vec<(f64, f64)>,
+}
+
+const START: u32 = 0;
+const GOAL: u32 = 1;
+
+fn nodes(grid: &OccupancyGrid, corners: &[Cell], problem: &Problem) -> Result<Nodes, ConfigError> {
+    for (which, p) in [("start", problem.start), ("goal", problem.goal)] {
+        if !grid.is_valid_point(&p) {
+            return Err(ProblemError::InCollision {
+                which,
+                point: [p.x, p.y],
+            }
+            .into());
+        }
+    }
+    let mut points = vec![problem.start, problem.goal];
+    let mut obstacle = vec![(0.0, 0.0), (0.0, 0.0)];
+    for c in corners {
+        let p = c.point();
+        if p == problem.start || p == problem.goal {
+            continue;
+        }
+        let Some(offset) = occupied_neighbour(grid, *c) else {
+            continue; // not a corner of this grid: ignore rather than trust it
+        };
+        points.push(p);
+        obstacle.push(offset);
+    }
+    Ok(Nodes { points, obstacle })
+}
+
+fn occupied_neighbour(grid: &OccupancyGrid, c: Cell) -> Option<(f64, f64)> {
+    let mut found = None;
+    for dr in -1isize..=1 {
+        for dc in -1isize..=1 {
+            if (dr, dc) != (0, 0) && grid.is_occupied(c.row as isize + dr, c.col as isize + dc) {
+                if found.is_some() {
+                    return None;
+                }
+                found = Some((dc as f64, dr as f64));
+            }
+        }
+    }
+    found
+}
+
+fn cross(a: (f64, f64), b: (f64, f64)) -> f64 {
+    a.0 * b.1 - a.1 * b.0
+}
+
+/// Slack in the turn test, in favour of keeping a successor: pruning too little only costs
+/// time, pruning too much would cost optimality.
+const SLACK: f64 = 1e-9;
+
+/// Whether a path arriving at a corner with direction `a` and leaving with direction `b`
+/// wraps around the corner's obstacle cell (centred at offset `m`, closed unit square): the
+/// square meets the wedge of the turn, between `−a` and `b`. A straight continuation is
+/// allowed (the corner is then superfluous, and removed from the final path).
+fn turn_is_supported(a: (f64, f64), b: (f64, f64), m: (f64, f64)) -> bool {
+    let turn = cross(a, b);
+    let scale = (a.0.abs() + a.1.abs()) * (b.0.abs() + b.1.abs());
+    if turn.abs() <= SLACK * scale {
+        return true;
+    }
+    let s = turn.signum();
+    let in_wedge = |v: (f64, f64)| {
+        s * cross(a, v) >= -SLACK * (a.0.abs() + a.1.abs())
+            && s * cross(b, v) >= -SLACK * (b.0.abs() + b.1.abs())
+    };
+    let corners = [
+        (m.0 - 0.5, m.1 - 0.5),
+        (m.0 - 0.5, m.1 + 0.5),
+        (m.0 + 0.5, m.1 - 0.5),
+        (m.0 + 0.5, m.1 + 0.5),
+    ];
+    if corners.iter().any(|&v| in_wedge(v)) {
+        return true;
+    }
+    // No square corner in the wedge: they meet only if a wedge ray crosses the square.
+    ray_meets_square(b, m) || ray_meets_square((-a.0, -a.1), m)
+}
+
+/// Whether the segment `t·d`, `0 ≤ t ≤ 1`, passes through the interior of the unit square
+/// centred at `m` (shrunk by a hair: a segment that only grazes the boundary is left to the
+/// exact check, so this never rejects a valid edge).
+fn segment_enters_square(d: (f64, f64), m: (f64, f64)) -> bool {
+    let eps = 1e-7;
+    let (mut lo, mut hi) = (0.0f64, 1.0f64);
+    for (di, mi) in [(d.0, m.0), (d.1, m.1)] {
+        let (a, b) = (mi - 0.5 + eps, mi + 0.5 - eps);
+        if di == 0.0 {
+            if !(a < 0.0 && 0.0 < b) {
+                return false;
+            }
+        } else {
+            let (t0, t1) = ((a / di).min(b / di), (a / di).max(b / di));
+            lo = lo.max(t0);
+            hi = hi.min(t1);
+        }
+    }
+    lo < hi
+}
+
+/// Whether the ray `t·d`, `t ≥ 0`, meets the closed unit square centred at `m` (slab test).
+fn ray_meets_square(d: (f64, f64), m: (f64, f64)) -> bool {
+    let (mut lo, mut hi) = (0.0f64, f64::INFINITY);
+    for (di, mi) in [(d.0, m.0), (d.1, m.1)] {
+        let (a, b) = (mi - 0.5 - SLACK, mi + 0.5 + SLACK);
+        if di == 0.0 {
+            if !(a..=b).contains(&0.0) {
+                return false;
+            }
+        } else {
+            let (t0, t1) = ((a / di).min(b / di), (a / di).max(b / di));
+            lo = lo.max(t0);
+            hi = hi.min(t1);
+        }
+    }
+    lo <= hi
+}
+
+/// An open-list entry: `f = g + h`, smallest first; ties to the larger `g`, then to lower
+/// node and parent ids, so the search order is the same on every machine.
+#[derive(Clone, Copy, PartialEq)]
+struct Entry {
+    f: f64,
+    g: f64,
+    node: u32,
+    parent: u32,
+}
+
+impl Eq for Entry {}
+
+impl Ord for Entry {
+    fn cmp(&self, o: &Self) -> Ordering {
+        o.f.total_cmp(&self.f)
+            .then(self.g.total_cmp(&o.g))
+            .then(o.node.cmp(&self.node))
+            .then(o.parent.cmp(&self.parent))
+    }
+}
+
+impl PartialOrd for Entry {
+    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
+        Some(self.cmp(o))
+    }
+}
+
+/// The path from the start to `node` by `parent` links, made taut (collinear waypoints
+/// removed: they add no length).
+fn finish(
+    grid: &OccupancyGrid,
+    points: &[Point],
+    parent: &[u32],
+    expanded: usize,
+    started: Instant,
+) -> Solution {
+    let mut path = Vec::new();
+    let mut n = GOAL;
+    while n != u32::MAX {
+        path.push(points[n as usize]);
+        n = parent[n as usize];
+    }
+    path.reverse();
+    let taut = shortcut_path(&path, grid);
+    let mut s = Solution::from_path(taut, expanded, started.elapsed());
+    s.stop_reason = StopReason::SearchComplete;
+    s
+}
+
+/// LTA* on `grid` (the inflated planning grid): corners extracted here (their time is part
+/// of the result's `elapsed`), then [`lta_star_with_corners`].
+///
+/// An unreachable goal returns a [`Solution`] without a path after the search has run out of
+/// nodes; a start or goal that is not valid is an error.
+pub fn lta_star(grid: &OccupancyGrid, problem: &Problem) -> Result<LtaSolution, ConfigError> {
+    let started = Instant::now();
+    let corners = convex_corners(grid);
+    let mut s = lta_star_with_corners(grid, &corners, problem)?;
+    s.solution.elapsed = started.elapsed();
+    Ok(s)
+}
+
+/// LTA* with precomputed corners (`convex_corners` of the same grid).
+///
+/// Two A* passes with the Euclidean heuristic, both checking an edge's segment only when the
+/// search pops it (lazily), both trying the goal from every expanded node:
+///
+/// 1. *Tangent pass* (fast, not exact on its own): weighted (`f = g + 2h`) and expanding a
+///    node `c` reached from `u` only toward corners `w` where the turn `u → c → w` wraps
+///    around `c`'s own obstacle cell. Its path, when it finds one, gives an upper bound `U`.
+/// 2. *Exact pass*: plain A* over every corner, pushing only entries with `f < U`. The first
+///    valid pop of the goal is optimal (the heuristic is consistent); if none beats `U`, the
+///    tangent pass's path is optimal.
+///
+/// The tangent rule alone misses optimal paths that bend at a corner whose turn is held by
+/// a *different* nearby obstacle (the corner rule sees only one neighbour): the exact pass
+/// is what makes the answer equal to the full visibility graph's on every problem.
+pub fn lta_star_with_corners(
+    grid: &OccupancyGrid,
+    corners: &[Cell],
+    problem: &Problem,
+) -> Result<LtaSolution, ConfigError> {
+    let started = Instant::now();
+    let Nodes { points, obstacle } = nodes(grid, corners, problem)?;
+    let n = points.len();
+    let goal = problem.goal;
+    if problem.start == goal {
+        let mut s = Solution::from_path(vec![problem.start, goal], 0, started.elapsed());
+        s.stop_reason = StopReason::SearchComplete;
+        return Ok(LtaSolution {
+            solution: s,
+            corners: n - 2,
+        });
+    }
+    let h: Vec<f64> = points.iter().map(|p| nalgebra_distance(p, &goal)).collect();
+    let buckets = Buckets::new(&points, grid.width(), grid.height());
+    let search = Search {
+        grid,
+        points: &points,
+        obstacle: &obstacle,
+        h: &h,
+        buckets: &buckets,
+    };
+    let mut expanded = 0;
+    let tangent = search.run(3.0, true, f64::INFINITY, &mut expanded);
+    let bound = tangent.as_ref().map_or(f64::INFINITY, |(len, _)| *len);
+    let exact = search.run(1.0, false, bound, &mut expanded);
+    let solution = match exact.or(tangent) {
+        Some((_, parent)) => finish(grid, &points, &parent, expanded, started),
+        None => {
+            let mut s = Solution::no_path(expanded, started.elapsed());
+            s.stop_reason = StopReason::SearchComplete;
+            s
+        }
+    };
+    Ok(LtaSolution {
+        solution,
+        corners: n - 2,
+    })
+}
+
+/// Cells between the probe points of [`Search::certainly_blocked`].
+const PROBE_SPACING: f64 = 4.0;
+
+/// The data both LTA* passes share.
+struct Search<'a> {
+    grid: &'a OccupancyGrid,
+    points: &'a [Point],
+    obstacle: &'a [(f64, f64)],
+    h: &'a [f64],
+    buckets: &'a Buckets,
+}
+
+/// Corners filed by square blocks of the map, so an expansion can skip whole blocks that
+/// cannot hold a successor inside the current bound.
+struct Buckets {
+    /// `(x_min, y_min, x_max, y_max)` of each block's cell centres, and its corner ids.
+    blocks: Vec<([f64; 4], Vec<u32>)>,
+}
+
+/// Cells per block side.
+const BLOCK: usize = 16;
+
+impl Buckets {
+    fn new(points: &[Point], width: usize, height: usize) -> Self {
+        let (bw, bh) = (width.div_ceil(BLOCK), height.div_ceil(BLOCK));
+        let mut blocks: Vec<([f64; 4], Vec<u32>)> = (0..bw * bh)
+            .map(|i| {
+                let (bx, by) = ((i % bw) * BLOCK, (i / bw) * BLOCK);
+                let b = [
+                    bx as f64,
+                    by as f64,
+                    (bx + BLOCK - 1) as f64,
+                    (by + BLOCK - 1) as f64,
+                ];
+                (b, Vec::new())
+            })
+            .collect();
+        for (id, p) in points.iter().enumerate().skip(2) {
+            let (bx, by) = (
+                (p.x.max(0.0) as usize / BLOCK).min(bw - 1),
+                (p.y.max(0.0) as usize / BLOCK).min(bh - 1),
+            );
+            blocks[by * bw + bx].1.push(id as u32);
+        }
+        blocks.retain(|(_, ids)| !ids.is_empty());
+        Self { blocks }
+    }
+}
+
+/// Distance from `p` to the axis-aligned box `b`.
+fn box_distance(p: &Point, b: &[f64; 4]) -> f64 {
+    let dx = (b[0] - p.x).max(p.x - b[2]).max(0.0);
+    let dy = (b[1] - p.y).max(p.y - b[3]).max(0.0);
+    (dx * dx + dy * dy).sqrt()
+}
+
+impl Search<'_> {
+    /// Whether one of a few evenly spaced points of the segment `c → c + b` (one every
+    /// [`PROBE_SPACING`] cells) lies in an occupied cell: then the segment touches that cell
+    /// and is invalid. A cheap, exact rejection (it never rejects a valid segment); what it
+    /// misses the full check catches.
+    fn certainly_blocked(&self, c: &Point, b: (f64, f64), length: f64) -> bool {
+        let (w, h) = (self.grid.width(), self.grid.height());
+        let cells = self.grid.cells();
+        let probes = ((length / PROBE_SPACING) as usize).clamp(1, 7);
+        let step = 1.0 / (probes + 1) as f64;
+        (1..=probes).any(|k| {
+            let t = k as f64 * step;
+            // Points of a segment between valid points lie in [−0.5, size − 0.5): + 0.5 and
+            // truncation is the floor, and the cell index is in range.
+            let col = (c.x + t * b.0 + 0.5) as usize;
+            let row = (c.y + t * b.1 + 0.5) as usize;
+            row < h && col < w && cells[row * w + col]
+        })
+    }
+
+    /// One lazy A* pass: `f = g + weight·h`, successors restricted to supported turns when
+    /// `tangent`, entries with `g + h ≥ bound` never pushed. Returns the goal's cost and the
+    /// parent links when the goal is reached.
+    fn run(
+        &self,
+        weight: f64,
+        tangent: bool,
+        bound: f64,
+        expanded: &mut usize,
+    ) -> Option<(f64, Vec<u32>)> {
+        let (points, h) = (self.points, self.h);
+        let n = points.len();
+        let goal = points[GOAL as usize];
+        let mut closed = vec![false; n];
+        let mut parent = vec![u32::MAX; n];
+        let mut open = BinaryHeap::new();
+        open.push(Entry {
+            f: weight * h[0],
+            g: 0.0,
+            node: START,
+            parent: u32::MAX,
+        });
+        // The incumbent: the best path found so far, through a closed node that sees the goal.
+        let mut best = bound;
+        let mut best_parent = u32::MAX;
+        while let Some(e) = open.pop() {
+            // Plain A*: nothing left can beat the incumbent. Weighted: any incumbent will do.
+            if best_parent != u32::MAX && (weight > 1.0 || e.f >= best) {
+                break;
+            }
+            let v = e.node as usize;
+            if closed[v] {
+                continue;
+            }
+            if e.parent != u32::MAX
+                && !self
+                    .grid
+                    .is_valid_segment(&points[e.parent as usize], &points[v])
+            {
+                continue;
+            }
+            closed[v] = true;
+            parent[v] = e.parent;
+            *expanded += 1;
+            let c = points[v];
+            // The goal, eagerly: one check, and a tighter bound for everything after.
+            let to_goal = e.g + h[v];
+            if to_goal < best && self.grid.is_valid_segment(&c, &goal) {
+                best = to_goal;
+                best_parent = e.node;
+            }
+            let incoming = (tangent && e.parent != u32::MAX).then(|| {
+                let u = points[e.parent as usize];
+                (c.x - u.x, c.y - u.y)
+            });
+            let budget = best - e.g;
+            // A successor w needs |cw| + h(w) < budget; a block whose distances to c and to
+            // the goal already sum past the budget holds none.
+            let blocks = self.buckets.blocks.iter().filter(|(b, _)| {
+                budget.is_infinite() || box_distance(&c, b) + box_distance(&goal, b) < budget
+            });
+            for &w in blocks.flat_map(|(_, ids)| ids) {
+                let wi = w as usize;
+                if closed[wi] || wi == v {
+                    continue;
+                }
+                let q = points[wi];
+                let b = (q.x - c.x, q.y - c.y);
+                let d = (b.0 * b.0 + b.1 * b.1).sqrt();
+                if d + h[wi] >= budget {
+                    continue;
+                }
+                // Segments through either end's own obstacle cell are invalid: drop them
+                // before they cost a heap entry and a check.
+                if v >= 2 && segment_enters_square(b, self.obstacle[v]) {
+                    continue;
+                }
+                if segment_enters_square((-b.0, -b.1), self.obstacle[wi]) {
+                    continue;
+                }
+                if let Some(a) = incoming
+                    && !turn_is_supported(a, b, self.obstacle[v])
+                {
+                    continue;
+                }
+                if self.certainly_blocked(&c, b, d) {
+                    continue;
+                }
+                let g = e.g + d;
+                open.push(Entry {
+                    f: g + weight * h[wi],
+                    g,
+                    node: w,
+                    parent: e.node,
+                });
+            }
+        }
+        if best_parent == u32::MAX {
+            return None;
+        }
+        parent[GOAL as usize] = best_parent;
+        Some((best, parent))
+    }
+}
+
+fn nalgebra_distance(a: &Point, b: &Point) -> f64 {
+    (a - b).norm()
+}
+
+/// The full visibility graph: every corner plus start and goal, an edge between every pair
+/// whose segment is valid under SPEC.md's rule, weighted by Euclidean length.
+///
+/// Building it costs one segment check per pair of nodes (quadratic): it is the reference
+/// LTA* is tested against, and a tool for small maps.
+#[derive(Clone, Debug, PartialEq)]
+pub struct VisibilityGraph {
+    points: Vec<Point>,
+    adjacency: Vec<Vec<(u32, f64)>>,
+}
+
+impl VisibilityGraph {
+    /// The graph of `grid`'s convex corners, start and goal.
+    pub fn new(grid: &OccupancyGrid, problem: &Problem) -> Result<Self, ConfigError> {
+        Self::with_corners(grid, &convex_corners(grid), problem)
+    }
+
+    /// The graph over given corners.
+    pub fn with_corners(
+        grid: &OccupancyGrid,
+        corners: &[Cell],
+        problem: &Problem,
+    ) -> Result<Self, ConfigError> {
+        let Nodes { points, .. } = nodes(grid, corners, problem)?;
+        let n = points.len();
+        let mut adjacency = vec![Vec::new(); n];
+        for i in 0..n {
+            for j in i + 1..n {
+                if grid.is_valid_segment(&points[i], &points[j]) {
+                    let d = nalgebra_distance(&points[i], &points[j]);
+                    adjacency[i].push((j as u32, d));
+                    adjacency[j].push((i as u32, d));
+                }
+            }
+        }
+        Ok(Self { points, adjacency })
+    }
+
+    /// Nodes: start, goal, then the corners.
+    pub fn points(&self) -> &[Point] {
+        &self.points
+    }
+
+    /// Edges out of node `i` as `(neighbour, length)`.
+    pub fn edges(&self, i: usize) -> &[(u32, f64)] {
+        self.adjacency.get(i).map_or(&[], Vec::as_slice)
+    }
+
+    /// The number of edges.
+    pub fn edge_count(&self) -> usize {
+        self.adjacency.iter().map(Vec::len).sum::<usize>() / 2
+    }
+
+    /// A* from start to goal over the graph (Euclidean heuristic); the path as stored, not
+    /// made taut, so a test can compare it with LTA*'s independently.
+    pub fn shortest_path(&self) -> LtaSolution {
+        let started = Instant::now();
+        let n = self.points.len();
+        let goal = self.points[GOAL as usize];
+        let mut g = vec![f64::INFINITY; n];
+        let mut parent = vec![u32::MAX; n];
+        let mut closed = vec![false; n];
+        let mut open = BinaryHeap::new();
+        g[0] = 0.0;
+        open.push(Entry {
+            f: nalgebra_distance(&self.points[0], &goal),
+            g: 0.0,
+            node: START,
+            parent: u32::MAX,
+        });
+        let mut expanded = 0;
+        while let Some(e) = open.pop() {
+            let v = e.node as usize;
+            if closed[v] || e.g > g[v] {
+                continue;
+            }
+            closed[v] = true;
+            if e.node == GOAL || self.points[0] == goal {
+                let mut path = Vec::new();
+                let mut k = GOAL;
+                while k != u32::MAX && path.len() <= n {
+                    path.push(self.points[k as usize]);
+                    k = parent[k as usize];
+                }
+                if self.points[0] == goal {
+                    path = vec![goal, goal];
+                }
+                path.reverse();
+                let mut s = Solution::from_path(path, expanded, started.elapsed());
+                s.stop_reason = StopReason::SearchComplete;
+                return LtaSolution {
+                    solution: s,
+                    corners: n - 2,
+                };
+            }
+            expanded += 1;
+            for &(w, d) in &self.adjacency[v] {
+                let cand = e.g + d;
+                if cand < g[w as usize] {
+                    g[w as usize] = cand;
+                    parent[w as usize] = e.node;
+                    let f = cand + nalgebra_distance(&self.points[w as usize], &goal);
+                    open.push(Entry {
+                        f,
+                        g: cand,
+                        node: w,
+                        parent: e.node,
+                    });
+                }
+            }
+        }
+        let mut s = Solution::no_path(expanded, started.elapsed());
+        s.stop_reason = StopReason::SearchComplete;
+        LtaSolution {
+            solution: s,
+            corners: n - 2,
+        }
+    }
+}

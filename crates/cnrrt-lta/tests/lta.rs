@@ -1,0 +1,178 @@
+//! LTA* against the full visibility-graph search, and the path's own guarantees.
+use cnrrt_core::{Point, Problem, SeededRng};
+use cnrrt_corners::convex_corners;
+use cnrrt_corners::generate::{Density, GeneratorOptions, Scenario, generate_map, sample_pairs};
+use cnrrt_grid::{OccupancyGrid, Regions, io, reference};
+use cnrrt_lta::{LtaSolution, VisibilityGraph, lta_star, lta_star_with_corners};
+use std::path::PathBuf;
+
+fn fixtures() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/maps")
+}
+
+/// Every guarantee of one LTA* answer, checked independently of the search.
+fn check(
+    grid: &OccupancyGrid,
+    problem: &Problem,
+    lta: &LtaSolution,
+    full: &LtaSolution,
+    what: &str,
+) {
+    let (a, b) = (&lta.solution, &full.solution);
+    assert_eq!(a.is_success(), b.is_success(), "{what}: success differs");
+    if !a.is_success() {
+        return;
+    }
+    assert!(
+        (a.length - b.length).abs() <= 1e-9 * b.length.max(1.0),
+        "{what}: LTA* {} vs graph {}",
+        a.length,
+        b.length
+    );
+    let p = &a.path;
+    assert_eq!(p.first(), Some(&problem.start), "{what}");
+    assert_eq!(p.last(), Some(&problem.goal), "{what}");
+    assert!(
+        reference::is_valid_path_brute_force(grid, p),
+        "{what}: invalid segment"
+    );
+    assert!(
+        a.length >= problem.straight_line_distance() - 1e-12,
+        "{what}"
+    );
+    // Taut: no intermediate waypoint can be dropped.
+    for i in 1..p.len().saturating_sub(1) {
+        assert!(
+            !reference::is_valid_segment_brute_force(grid, &p[i - 1], &p[i + 1]),
+            "{what}: waypoint {i} removable"
+        );
+    }
+    // Waypoints are corners.
+    let corners = convex_corners(grid);
+    for w in lta.waypoints() {
+        assert!(
+            corners.iter().any(|c| c.point() == *w),
+            "{what}: {w:?} is not a corner"
+        );
+    }
+}
+
+#[test]
+fn lta_star_equals_the_full_graph_on_every_fixture() {
+    let text = std::fs::read_to_string(fixtures().join("scenarios.json")).unwrap();
+    let scenarios: Vec<Scenario> = serde_json::from_str(&text).unwrap();
+    for s in &scenarios {
+        let grid = io::load_map(fixtures().join(&s.map))
+            .unwrap()
+            .inflate(s.margin)
+            .unwrap();
+        let problem = Problem::new(
+            Point::new(s.start[0], s.start[1]),
+            Point::new(s.goal[0], s.goal[1]),
+            grid.bounds(),
+        )
+        .unwrap();
+        let lta = lta_star(&grid, &problem).unwrap();
+        let full = VisibilityGraph::new(&grid, &problem)
+            .unwrap()
+            .shortest_path();
+        assert!(lta.solution.is_success(), "{}", s.map);
+        check(&grid, &problem, &lta, &full, &s.map);
+    }
+}
+
+/// The seeded sweep: generated 96×96 maps of every density and several margins, ten pairs
+/// each, plus pairs that are unreachable, start on a corner, and mutually visible.
+#[test]
+fn lta_star_equals_the_full_graph_on_generated_problems() {
+    let mut problems = 0;
+    for density in Density::ALL {
+        for margin in [0.0, 1.0, 2.0] {
+            for seed in 0..12u64 {
+                let opts = GeneratorOptions {
+                    width: 96,
+                    height: 96,
+                    margin,
+                    min_distance: 20.0,
+                    reject_visible: false,
+                };
+                let Ok(map) = generate_map(density, seed, &opts) else {
+                    continue;
+                };
+                let grid = &map.planning;
+                let corners = convex_corners(grid);
+                let mut rng = SeededRng::new(seed);
+                let mut pairs = sample_pairs(grid, 10, &opts, &mut rng);
+                // A corner as the start, and arbitrary free cells (maybe unreachable).
+                if let Some(c) = corners.first() {
+                    pairs.push((c.point(), map.goal));
+                }
+                let free: Vec<(usize, usize)> = (0..96)
+                    .flat_map(|r| (0..96).map(move |c| (r, c)))
+                    .filter(|&(r, c)| grid.get(r, c) == Some(false))
+                    .collect();
+                for _ in 0..4 {
+                    let (a, b) = (free[rng.index(free.len())], free[rng.index(free.len())]);
+                    pairs.push((
+                        OccupancyGrid::cell_center(a.0, a.1),
+                        OccupancyGrid::cell_center(b.0, b.1),
+                    ));
+                }
+                let graph_problem = |s: Point, g: Point| Problem::new(s, g, grid.bounds()).unwrap();
+                let regions = Regions::new(grid);
+                for (s, g) in pairs {
+                    let problem = graph_problem(s, g);
+                    let lta = lta_star_with_corners(grid, &corners, &problem).unwrap();
+                    let full = VisibilityGraph::with_corners(grid, &corners, &problem)
+                        .unwrap()
+                        .shortest_path();
+                    let what = format!("{density} margin {margin} seed {seed} {s:?}->{g:?}");
+                    check(grid, &problem, &lta, &full, &what);
+                    let reachable = regions
+                        .connected((s.y as usize, s.x as usize), (g.y as usize, g.x as usize));
+                    if !reachable {
+                        assert!(!lta.solution.is_success(), "{what}: path between regions");
+                    }
+                    problems += 1;
+                }
+            }
+        }
+    }
+    assert!(problems >= 1500, "only {problems} problems");
+}
+
+#[test]
+fn edge_cases() {
+    let grid = OccupancyGrid::from_fn(20, 12, |r, c| c == 10 && r < 9).unwrap();
+    let b = grid.bounds();
+    // Start equal to goal.
+    let same = Problem::new(Point::new(2.0, 2.0), Point::new(2.0, 2.0), b).unwrap();
+    let s = lta_star(&grid, &same).unwrap();
+    assert_eq!(s.solution.path, vec![same.start, same.goal]);
+    assert!(s.waypoints().is_empty());
+    // Mutually visible: the straight segment; only the start is expanded (once per pass).
+    let vis = Problem::new(Point::new(2.0, 2.0), Point::new(8.0, 8.0), b).unwrap();
+    let s = lta_star(&grid, &vis).unwrap();
+    assert_eq!(s.solution.path, vec![vis.start, vis.goal]);
+    assert!(s.solution.iterations <= 2, "{}", s.solution.iterations);
+    // Around the wall's end: one waypoint, the corner below it.
+    let around = Problem::new(Point::new(5.0, 2.0), Point::new(15.0, 2.0), b).unwrap();
+    let s = lta_star(&grid, &around).unwrap();
+    assert_eq!(
+        s.waypoints(),
+        &[Point::new(9.0, 9.0), Point::new(11.0, 9.0)]
+    );
+    // Unreachable: a sealed wall; a clean no-path.
+    let sealed = OccupancyGrid::from_fn(20, 12, |_, c| c == 10).unwrap();
+    let p = Problem::new(Point::new(5.0, 2.0), Point::new(15.0, 2.0), sealed.bounds()).unwrap();
+    let s = lta_star(&sealed, &p).unwrap();
+    assert!(!s.solution.is_success() && s.solution.length.is_infinite());
+    // Start inside an obstacle: a typed error.
+    let bad = Problem::new(Point::new(10.0, 2.0), Point::new(15.0, 2.0), b).unwrap();
+    assert!(
+        lta_star(&grid, &bad)
+            .unwrap_err()
+            .to_string()
+            .contains("start")
+    );
+}
