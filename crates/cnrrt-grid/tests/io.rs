@@ -10,8 +10,18 @@ fn tmp(name: &str) -> PathBuf {
     dir.join(name)
 }
 
-fn movingai_dir() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/data/movingai")
+/// The committed 256-cell Moving AI maps (fixtures/movingai), and the larger ones from
+/// `../shared/data/movingai` when that folder is present (development machines).
+fn movingai_dir(name: &str) -> Option<PathBuf> {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    [
+        root.join("fixtures/movingai"),
+        root.join("../shared/data/movingai"),
+    ]
+    .into_iter()
+    .map(|d| d.join(name))
+    .find(|p| p.exists())
+    .and_then(|p| p.parent().map(Path::to_path_buf))
 }
 
 fn sample_grid() -> OccupancyGrid {
@@ -74,7 +84,12 @@ fn real_moving_ai_maps_load_with_the_right_size_and_free_cells() {
         ("Berlin_0_512.map", 512),
         ("Berlin_0_1024.map", 1024),
     ] {
-        let path = movingai_dir().join(name);
+        let Some(dir) = movingai_dir(name) else {
+            assert!(size > 256, "{name} is committed under fixtures/movingai");
+            eprintln!("{name}: not on this machine, skipped");
+            continue;
+        };
+        let path = dir.join(name);
         let text = std::fs::read_to_string(&path).unwrap();
         let g = io::load_map(&path).unwrap();
         assert_eq!((g.width(), g.height()), (size, size), "{name}");
@@ -87,7 +102,7 @@ fn real_moving_ai_maps_load_with_the_right_size_and_free_cells() {
             .count();
         assert_eq!(g.cells().iter().filter(|&&o| !o).count(), free, "{name}");
         // every scenario endpoint lies on a free cell
-        let scen = io::load_scen(movingai_dir().join(format!("{name}.scen"))).unwrap();
+        let scen = io::load_scen(dir.join(format!("{name}.scen"))).unwrap();
         assert!(scen.len() > 100);
         for e in &scen {
             assert_eq!((e.width, e.height), (size, size));

@@ -6,9 +6,10 @@
 //! - [`VisibilityGraph`]: every corner plus start and goal, an edge wherever the segment is
 //!   valid, and A* on it — the reference;
 //! - [`lta_star`]: LTA* (Zafar et al., *Autonomous Robots* 2021), an A* that never builds the
-//!   graph: it expands a node only toward corners at which a shortest path can turn (the
-//!   corner's obstacle cell lies inside the turn — the path wraps around it), and checks an
-//!   edge's visibility only when the search pops it.
+//!   graph: a first pass expands nodes only toward locally tangent corners (the corner's
+//!   obstacle cell lies inside the turn — the path wraps around it) to find a bound, an exact
+//!   pass then searches every corner under that bound; both check an edge's visibility only
+//!   when the search pops it.
 //!
 //! Both return the same length on every problem (tested on the fixture maps and thousands of
 //! generated problems). The optimal path's intermediate waypoints are the training labels of

@@ -232,19 +232,21 @@ pub fn lta_star(grid: &OccupancyGrid, problem: &Problem) -> Result<LtaSolution, 
 
 /// LTA* with precomputed corners (`convex_corners` of the same grid).
 ///
-/// Two A* passes with the Euclidean heuristic, both checking an edge's segment only when the
-/// search pops it (lazily), both trying the goal from every expanded node:
+/// Both passes below are A* searches that check an edge's segment only when they pop it
+/// (lazily) and try the goal from every expanded node; their heuristic is the larger of the
+/// straight-line distance and a grid distance from the goal scaled down to a lower bound
+/// (one linear fill of the grid, which also settles an unreachable goal at once):
 ///
-/// 1. *Tangent pass* (fast, not exact on its own): weighted (`f = g + 2h`) and expanding a
+/// 1. *Tangent pass* (fast, not exact on its own): weighted (`f = g + 3h`) and expanding a
 ///    node `c` reached from `u` only toward corners `w` where the turn `u → c → w` wraps
-///    around `c`'s own obstacle cell. Its path, when it finds one, gives an upper bound `U`.
+///    around `c`'s own obstacle cell — the local-tangent rule. Its path gives a bound `U`.
 /// 2. *Exact pass*: plain A* over every corner, pushing only entries with `f < U`. The first
-///    valid pop of the goal is optimal (the heuristic is consistent); if none beats `U`, the
-///    tangent pass's path is optimal.
+///    valid pop is optimal (the heuristic is consistent); if nothing beats `U`, the tangent
+///    pass's path is optimal.
 ///
 /// The tangent rule alone misses optimal paths that bend at a corner whose turn is held by
-/// a *different* nearby obstacle (the corner rule sees only one neighbour): the exact pass
-/// is what makes the answer equal to the full visibility graph's on every problem.
+/// a *different* nearby obstacle (the 3×3 rule sees only one neighbour): the exact pass is
+/// what makes the answer equal to the full visibility graph's on every problem.
 pub fn lta_star_with_corners(
     grid: &OccupancyGrid,
     corners: &[Cell],
@@ -262,7 +264,20 @@ pub fn lta_star_with_corners(
             corners: n - 2,
         });
     }
-    let h: Vec<f64> = points.iter().map(|p| nalgebra_distance(p, &goal)).collect();
+    // The grid-distance heuristic: a linear fill from the goal that stops at the start, and
+    // settles an unreachable goal at once.
+    let Some(distance) = grid_distances(grid, &goal, &problem.start) else {
+        let mut s = Solution::no_path(0, started.elapsed());
+        s.stop_reason = StopReason::SearchComplete;
+        return Ok(LtaSolution {
+            solution: s,
+            corners: n - 2,
+        });
+    };
+    let h: Vec<f64> = points
+        .iter()
+        .map(|p| heuristic(grid, &distance, p, &goal))
+        .collect();
     let buckets = Buckets::new(&points, grid.width(), grid.height());
     let search = Search {
         grid,
@@ -306,6 +321,95 @@ struct Search<'a> {
 struct Buckets {
     /// `(x_min, y_min, x_max, y_max)` of each block's cell centres, and its corner ids.
     blocks: Vec<([f64; 4], Vec<u32>)>,
+}
+
+/// Grid distance from the goal's cell, in fifths of a cell: 8-connected moves over free
+/// cells, 5 along an axis and 7 on a diagonal, diagonals allowed whenever the target is free
+/// (a relaxation of SPEC's rule). Dial's bucket queue, linear in the cells it settles.
+///
+/// The fill stops once `stop_at`'s cell is settled, at distance `F`: every cell not settled
+/// then is at least `F` away, and its entry is `F` (a valid lower bound, still consistent —
+/// see [`heuristic`]). `None` when `stop_at` cannot reach the goal.
+fn grid_distances(grid: &OccupancyGrid, goal: &Point, stop_at: &Point) -> Option<Vec<u32>> {
+    let (w, h) = (grid.width(), grid.height());
+    let (pw, ph) = (w + 2, h + 2);
+    // A blocked border of one cell: no bounds tests in the inner loop.
+    let mut blocked = vec![true; pw * ph];
+    for (r, row) in grid.cells().chunks_exact(w).enumerate() {
+        blocked[(r + 1) * pw + 1..(r + 1) * pw + 1 + w].copy_from_slice(row);
+    }
+    let padded = |p: &Point| grid.cell_of(p).map(|(r, c)| (r + 1) * pw + c + 1);
+    let (goal_i, stop_i) = (padded(goal)?, padded(stop_at)?);
+    let mut dist = vec![u32::MAX; pw * ph];
+    let steps: [(isize, u32); 8] = [
+        (-(pw as isize), 5),
+        (pw as isize, 5),
+        (-1, 5),
+        (1, 5),
+        (-(pw as isize) - 1, 7),
+        (-(pw as isize) + 1, 7),
+        (pw as isize - 1, 7),
+        (pw as isize + 1, 7),
+    ];
+    let mut buckets: [Vec<u32>; 8] = Default::default();
+    dist[goal_i] = 0;
+    buckets[0].push(goal_i as u32);
+    let mut pending = 1usize;
+    let mut d = 0u32;
+    let mut reached = None;
+    'fill: while pending > 0 {
+        let slot = (d % 8) as usize;
+        while let Some(i) = buckets[slot].pop() {
+            pending -= 1;
+            let i = i as usize;
+            if dist[i] != d {
+                continue; // stale
+            }
+            if i == stop_i {
+                reached = Some(d);
+                break 'fill;
+            }
+            for (off, cost) in steps {
+                let j = (i as isize + off) as usize;
+                let nd = d + cost;
+                if !blocked[j] && nd < dist[j] {
+                    dist[j] = nd;
+                    buckets[(nd % 8) as usize].push(j as u32);
+                    pending += 1;
+                }
+            }
+        }
+        d += 1;
+    }
+    let f = reached?;
+    let mut out = Vec::with_capacity(w * h);
+    for r in 0..h {
+        out.extend(
+            dist[(r + 1) * pw + 1..(r + 1) * pw + 1 + w]
+                .iter()
+                .map(|&v| v.min(f)),
+        );
+    }
+    Some(out)
+}
+
+/// An admissible, consistent estimate of the corner-path distance from `p` to the goal:
+/// the larger of the straight line and the grid distance scaled down to a lower bound.
+///
+/// Why the grid distance bounds any valid path from below: along a valid segment, the cells
+/// holding its points at each major-axis cell centre are touched (so free) and form an
+/// 8-connected chain whose cost, `5·|Δmajor| + 2·|Δminor|`, is at most `5 · 1.0771` times the
+/// segment's length (the worst ratio `(1 + 0.4 r)/√(1 + r²)`, at `r = 0.4`). Chains of
+/// consecutive segments join at cell centres; endpoints off a cell centre cost at most
+/// `√2 / 2` each, hence the `√2` subtracted. Capping every distance at the same `F` keeps
+/// `h(u) ≤ |uw| + h(w)` on every edge, so A* stays exact.
+fn heuristic(grid: &OccupancyGrid, distance: &[u32], p: &Point, goal: &Point) -> f64 {
+    let straight = nalgebra_distance(p, goal);
+    let Some((r, c)) = grid.cell_of(p) else {
+        return straight;
+    };
+    let d = distance[r * grid.width() + c];
+    straight.max(f64::from(d) / (5.0 * 1.0771) - std::f64::consts::SQRT_2)
 }
 
 /// Cells per block side.

@@ -6,7 +6,7 @@ use cnrrt_lta::lta_star_with_corners;
 use std::path::PathBuf;
 
 fn data() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/data/movingai")
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/movingai")
 }
 
 /// Any-angle paths that bend only at corner cells against 8-connected optima. The corner model
@@ -20,10 +20,6 @@ fn any_angle_lengths_beat_the_octile_optima() {
     let mut ratios = Vec::new();
     for name in ["Berlin_0_256", "Boston_0_256", "Paris_0_256"] {
         let dir = data();
-        if !dir.join(format!("{name}.map")).exists() {
-            eprintln!("skipping {name}: ../shared/data/movingai is not here");
-            return;
-        }
         let grid = io::load_movingai_map(dir.join(format!("{name}.map"))).unwrap();
         let scen = io::load_scen(dir.join(format!("{name}.map.scen"))).unwrap();
         let corners = convex_corners(&grid);
