@@ -138,6 +138,30 @@ fn every_planner_on_every_fixture_map_obeys_the_contract() {
 }
 
 #[test]
+fn lta_star_through_the_facade_is_valid_and_bends_only_at_corners() {
+    for (map, q) in queries() {
+        let s = plan(
+            PlannerKind::LtaStar,
+            &q,
+            None,
+            &PlannerKind::LtaStar.paper_config(),
+            0,
+        )
+        .unwrap();
+        assert!(s.is_success(), "{map}");
+        let mut as_traced = s.clone();
+        as_traced.cost_trace = vec![s.length; s.iterations.max(1)];
+        as_traced.iterations = as_traced.cost_trace.len();
+        check(&format!("lta-star on {map}"), &q, &as_traced);
+        // Every intermediate waypoint is a convex corner of the planning grid.
+        let corners = cnrrt::corners::convex_corners(&q.planning);
+        for w in &s.path[1..s.path.len() - 1] {
+            assert!(corners.iter().any(|c| c.point() == *w), "{map}: {w:?}");
+        }
+    }
+}
+
+#[test]
 fn learned_planners_without_a_prediction_are_typed_errors() {
     let (_, q) = queries().remove(0);
     let config = PlannerKind::NeuralRrtStar.paper_config();

@@ -481,3 +481,79 @@ fn plan_with_a_mask_runs_the_learned_planners() {
         assert_eq!(v["success"], true, "{planner}");
     }
 }
+
+#[test]
+fn plan_with_lta_star_reports_nodes_expanded_and_clean_failures() {
+    let map = fixture("medium/map2.png");
+    let out = cnrrt(&[
+        "plan",
+        "--map",
+        &map,
+        "--start",
+        "6,2",
+        "--goal",
+        "221,120",
+        "--planner",
+        "lta-star",
+        "--json",
+    ]);
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout)
+        .unwrap_or_else(|_| panic!("{}", String::from_utf8_lossy(&out.stderr)));
+    assert_eq!(v["planner"], "lta-star");
+    assert!(v["iterations"].as_u64().unwrap() >= 1);
+    if v["success"] == true {
+        let planning = cnrrt_grid::io::load_map(&map)
+            .unwrap()
+            .inflate(2.0)
+            .unwrap();
+        let path: Vec<cnrrt_core::Point> = v["path"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|p| cnrrt_core::Point::new(p[0].as_f64().unwrap(), p[1].as_f64().unwrap()))
+            .collect();
+        assert!(cnrrt_grid::reference::is_valid_path_brute_force(
+            &planning, &path
+        ));
+    }
+    let dir = scratch("lta");
+    let split = cnrrt_grid::OccupancyGrid::from_fn(40, 20, |_, c| c == 20).unwrap();
+    let split_map = dir.join("split.map");
+    cnrrt_grid::io::save_map(&split, &split_map).unwrap();
+    let out = cnrrt(&[
+        "plan",
+        "--map",
+        split_map.to_str().unwrap(),
+        "--start",
+        "3,10",
+        "--goal",
+        "36,10",
+        "--planner",
+        "lta-star",
+        "--margin",
+        "0",
+        "--json",
+    ]);
+    assert!(out.status.success());
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["success"], false);
+    assert_eq!(v["path"], serde_json::json!([]));
+    let text = cnrrt(&[
+        "plan",
+        "--map",
+        split_map.to_str().unwrap(),
+        "--start",
+        "3,10",
+        "--goal",
+        "36,10",
+        "--planner",
+        "lta-star",
+        "--margin",
+        "0",
+    ]);
+    assert!(
+        String::from_utf8(text.stdout)
+            .unwrap()
+            .contains("success: false")
+    );
+}
