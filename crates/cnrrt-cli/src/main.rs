@@ -120,6 +120,21 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Generate the training dataset (maps, LTA* labels) as .npy files and index.json.
+    Dataset {
+        /// Output folder.
+        #[arg(long)]
+        out: PathBuf,
+        /// Maps to generate (densities cycle sparse, medium, hard).
+        #[arg(long, default_value_t = 400)]
+        maps: usize,
+        /// Start-goal pairs per map.
+        #[arg(long, default_value_t = 10)]
+        pairs: usize,
+        /// Seed of the first map (map i uses first_seed + i).
+        #[arg(long, default_value_t = 10_000)]
+        first_seed: u64,
+    },
     /// Regenerate the 18 benchmark maps and scenarios.json into a folder (fixtures/maps).
     Fixtures {
         /// Output folder.
@@ -333,6 +348,39 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 println!("iterations: {}", s.iterations);
                 println!("time: {:.6} s", s.elapsed.as_secs_f64());
             }
+            Ok(())
+        }
+        Command::Dataset {
+            out,
+            maps,
+            pairs,
+            first_seed,
+        } => {
+            let options = cnrrt_dataset::DatasetOptions {
+                maps,
+                pairs_per_map: pairs,
+                first_seed,
+                ..Default::default()
+            };
+            let bar = indicatif::ProgressBar::new(maps as u64);
+            bar.set_style(
+                indicatif::ProgressStyle::with_template(
+                    "{elapsed_precise} [{bar:40}] {pos}/{len} maps ({eta} left)",
+                )
+                .map_err(|e| Failure(e.to_string()))?
+                .progress_chars("=> "),
+            );
+            let data = cnrrt_dataset::build(&options, |done| bar.set_position(done as u64))?;
+            bar.finish_and_clear();
+            cnrrt_dataset::write(&data, &out)?;
+            println!(
+                "{}: {} maps, {} samples in {:.1} s ({} threads)",
+                out.display(),
+                data.maps.len(),
+                data.samples.len(),
+                data.seconds,
+                rayon::current_num_threads()
+            );
             Ok(())
         }
         Command::Fixtures { out } => {

@@ -1,0 +1,333 @@
+//! Generating a dataset and writing it to disk.
+use crate::encoding::{encode_input, path_mask, waypoint_mask};
+use crate::npy;
+use cnrrt_core::{Point, Problem, SeededRng};
+use cnrrt_corners::generate::{
+    Density, GenerateError, GeneratorOptions, generate_map, sample_pairs,
+};
+use cnrrt_grid::OccupancyGrid;
+use rayon::prelude::*;
+use serde::Serialize;
+use std::path::Path;
+use std::time::Instant;
+
+/// What to generate. [`Default`]: 400 maps (densities in turn) × 10 pairs, margin 2.
+#[derive(Clone, Debug, PartialEq)]
+pub struct DatasetOptions {
+    /// Maps to generate; densities cycle sparse, medium, hard.
+    pub maps: usize,
+    /// Start–goal pairs per map (paper: 10).
+    pub pairs_per_map: usize,
+    /// Seed of the first map; map `i` uses `first_seed + i`. The default, 10 000, keeps clear
+    /// of the benchmark fixtures' seeds (101–306), so no benchmark map is trained on.
+    pub first_seed: u64,
+    /// The generator settings (size, margin, start–goal distance).
+    pub generator: GeneratorOptions,
+}
+
+impl Default for DatasetOptions {
+    fn default() -> Self {
+        Self {
+            maps: 400,
+            pairs_per_map: 10,
+            first_seed: 10_000,
+            generator: GeneratorOptions::default(),
+        }
+    }
+}
+
+/// Which part of the data a map belongs to: by map index, `i % 10` of 0–7 train, 8
+/// validation, 9 test — held out by map, never by pair.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Split {
+    /// Training.
+    Train,
+    /// Validation (model selection).
+    Val,
+    /// Test (reported once).
+    Test,
+}
+
+impl Split {
+    fn of(map: usize) -> Self {
+        match map % 10 {
+            8 => Split::Val,
+            9 => Split::Test,
+            _ => Split::Train,
+        }
+    }
+}
+
+/// One generated map.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MapRecord {
+    /// Generator density.
+    pub density: Density,
+    /// Generator seed.
+    pub seed: u64,
+    /// The planning grid (inflated by the margin).
+    pub planning: OccupancyGrid,
+    /// Its split.
+    pub split: Split,
+}
+
+/// One query with its labels.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Sample {
+    /// Index into [`Dataset::maps`].
+    pub map: usize,
+    /// Start (a cell centre).
+    pub start: Point,
+    /// Goal (a cell centre).
+    pub goal: Point,
+    /// LTA*'s intermediate waypoints.
+    pub waypoints: Vec<Point>,
+    /// LTA*'s optimal length.
+    pub length: f64,
+    /// Waypoint-region mask, rows packed 8 cells to a byte ([`npy::pack_rows`]).
+    pub waypoint_mask: Vec<u8>,
+    /// Path-region mask, packed the same way.
+    pub path_mask: Vec<u8>,
+}
+
+/// A generated dataset.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Dataset {
+    /// The maps.
+    pub maps: Vec<MapRecord>,
+    /// The queries, map by map.
+    pub samples: Vec<Sample>,
+    /// Wall-clock generation time.
+    pub seconds: f64,
+    /// The options used.
+    pub options: DatasetOptions,
+}
+
+/// Why a dataset could not be made or written.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum DatasetError {
+    /// The generator refused a map.
+    #[error(transparent)]
+    Generate(#[from] GenerateError),
+    /// Zero maps or pairs.
+    #[error("{0} = 0; expected at least 1")]
+    Zero(&'static str),
+    /// A file could not be written.
+    #[error("{path}: cannot write: {source}")]
+    Io {
+        /// The file.
+        path: String,
+        /// The error.
+        source: std::io::Error,
+    },
+}
+
+fn make_map(i: usize, o: &DatasetOptions) -> Result<(MapRecord, Vec<Sample>), DatasetError> {
+    let density = Density::ALL[i % 3];
+    let seed = o.first_seed + i as u64;
+    let map = generate_map(density, seed, &o.generator)?;
+    let planning = map.planning;
+    let mut rng = SeededRng::new(seed ^ 0x0da7_a5e7);
+    let pairs = sample_pairs(&planning, o.pairs_per_map, &o.generator, &mut rng);
+    let width = planning.width();
+    let mut samples = Vec::with_capacity(pairs.len());
+    for (start, goal) in pairs {
+        let problem =
+            Problem::new(start, goal, planning.bounds()).expect("generated pairs lie in the map");
+        let lta = cnrrt_lta::lta_star(&planning, &problem).expect("generated pairs are valid");
+        if !lta.solution.is_success() {
+            continue; // cannot happen: pairs are reachable by construction
+        }
+        let waypoints = lta.waypoints().to_vec();
+        samples.push(Sample {
+            map: i,
+            start,
+            goal,
+            length: lta.solution.length,
+            waypoint_mask: npy::pack_rows(&waypoint_mask(&planning, &waypoints), width),
+            path_mask: npy::pack_rows(&path_mask(&planning, &lta.solution.path), width),
+            waypoints,
+        });
+    }
+    Ok((
+        MapRecord {
+            density,
+            seed,
+            planning,
+            split: Split::of(i),
+        },
+        samples,
+    ))
+}
+
+/// Generates the dataset on all cores; `on_map_done(done_so_far)` is called after each map
+/// (for a progress bar). The result does not depend on the number of threads.
+pub fn build(
+    options: &DatasetOptions,
+    on_map_done: impl Fn(usize) + Sync,
+) -> Result<Dataset, DatasetError> {
+    if options.maps == 0 {
+        return Err(DatasetError::Zero("maps"));
+    }
+    if options.pairs_per_map == 0 {
+        return Err(DatasetError::Zero("pairs_per_map"));
+    }
+    let started = Instant::now();
+    let done = std::sync::atomic::AtomicUsize::new(0);
+    let parts: Vec<Result<(MapRecord, Vec<Sample>), DatasetError>> = (0..options.maps)
+        .into_par_iter()
+        .map(|i| {
+            let r = make_map(i, options);
+            on_map_done(done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1);
+            r
+        })
+        .collect();
+    let mut maps = Vec::with_capacity(options.maps);
+    let mut samples = Vec::new();
+    for part in parts {
+        let (m, s) = part?;
+        maps.push(m);
+        samples.extend(s);
+    }
+    Ok(Dataset {
+        maps,
+        samples,
+        seconds: started.elapsed().as_secs_f64(),
+        options: options.clone(),
+    })
+}
+
+#[derive(Serialize)]
+struct Index<'a> {
+    format: &'static str,
+    width: usize,
+    height: usize,
+    maps: usize,
+    samples: usize,
+    pairs_per_map: usize,
+    margin: f64,
+    first_seed: u64,
+    generation_seconds: f64,
+    encoding: &'static str,
+    files: serde_json::Value,
+    splits: serde_json::Value,
+    map_list: Vec<serde_json::Value>,
+    #[serde(skip)]
+    _marker: std::marker::PhantomData<&'a ()>,
+}
+
+fn write_file(
+    path: &Path,
+    bytes: impl FnOnce(&mut Vec<u8>) -> std::io::Result<()>,
+) -> Result<(), DatasetError> {
+    let mut buf = Vec::new();
+    let err = |source| DatasetError::Io {
+        path: path.display().to_string(),
+        source,
+    };
+    bytes(&mut buf).map_err(err)?;
+    std::fs::write(path, buf).map_err(err)
+}
+
+/// Writes `data` into `dir` (created if needed): `maps.npy`, `samples.npy`, `waypoints.npy`,
+/// `paths.npy`, `encoding_check.npy` and `index.json` (described in `docs/dataset.md`).
+pub fn write(data: &Dataset, dir: &Path) -> Result<(), DatasetError> {
+    std::fs::create_dir_all(dir).map_err(|source| DatasetError::Io {
+        path: dir.display().to_string(),
+        source,
+    })?;
+    let (w, h) = (data.options.generator.width, data.options.generator.height);
+    let maps: Vec<u8> = data
+        .maps
+        .iter()
+        .flat_map(|m| m.planning.cells().iter().map(|&c| u8::from(c)))
+        .collect();
+    write_file(&dir.join("maps.npy"), |b| {
+        npy::write(b, &[data.maps.len(), h, w], &maps)
+    })?;
+    let rows: Vec<i32> = data
+        .samples
+        .iter()
+        .flat_map(|s| {
+            [
+                s.map as i32,
+                s.start.x as i32,
+                s.start.y as i32,
+                s.goal.x as i32,
+                s.goal.y as i32,
+            ]
+        })
+        .collect();
+    write_file(&dir.join("samples.npy"), |b| {
+        npy::write(b, &[data.samples.len(), 5], &rows)
+    })?;
+    let packed = w.div_ceil(8);
+    let wp: Vec<u8> = data
+        .samples
+        .iter()
+        .flat_map(|s| s.waypoint_mask.iter().copied())
+        .collect();
+    write_file(&dir.join("waypoints.npy"), |b| {
+        npy::write(b, &[data.samples.len(), h, packed], &wp)
+    })?;
+    let pm: Vec<u8> = data
+        .samples
+        .iter()
+        .flat_map(|s| s.path_mask.iter().copied())
+        .collect();
+    write_file(&dir.join("paths.npy"), |b| {
+        npy::write(b, &[data.samples.len(), h, packed], &pm)
+    })?;
+    let check: Vec<f32> = data
+        .samples
+        .iter()
+        .take(2)
+        .flat_map(|s| encode_input(&data.maps[s.map].planning, &s.start, &s.goal))
+        .collect();
+    let n_check = data.samples.len().min(2);
+    write_file(&dir.join("encoding_check.npy"), |b| {
+        npy::write(b, &[n_check, 3, h, w], &check)
+    })?;
+    let split_of = |s: Split| -> Vec<usize> {
+        (0..data.maps.len())
+            .filter(|&i| data.maps[i].split == s)
+            .collect()
+    };
+    let index = Index {
+        format: "cnrrt-dataset 1",
+        width: w,
+        height: h,
+        maps: data.maps.len(),
+        samples: data.samples.len(),
+        pairs_per_map: data.options.pairs_per_map,
+        margin: data.options.generator.margin,
+        first_seed: data.options.first_seed,
+        generation_seconds: data.seconds,
+        encoding: "3 channels: free, occupied (planning grid), start/goal discs of radius 3",
+        files: serde_json::json!({
+            "maps": "maps.npy uint8 (maps, H, W): planning grid, 1 = occupied",
+            "samples": "samples.npy int32 (samples, 5): map, start x, start y, goal x, goal y",
+            "waypoints": "waypoints.npy uint8 (samples, H, ceil(W/8)): packbits of the waypoint mask (radius 6)",
+            "paths": "paths.npy uint8 (samples, H, ceil(W/8)): packbits of the path mask (radius 3)",
+            "encoding_check": "encoding_check.npy float32 (2, 3, H, W): the Rust encoding of samples 0 and 1",
+        }),
+        splits: serde_json::json!({
+            "train": split_of(Split::Train),
+            "val": split_of(Split::Val),
+            "test": split_of(Split::Test),
+        }),
+        map_list: data
+            .maps
+            .iter()
+            .map(|m| serde_json::json!({"density": m.density, "seed": m.seed, "split": m.split}))
+            .collect(),
+        _marker: std::marker::PhantomData,
+    };
+    let text = serde_json::to_string_pretty(&index).expect("the index serialises");
+    write_file(&dir.join("index.json"), |b| {
+        b.extend_from_slice(text.as_bytes());
+        Ok(())
+    })
+}

@@ -1,0 +1,24 @@
+//! # cnrrt-dataset
+//!
+//! Training data for the learned planners (paper §3.6, §4.1): generated maps, valid and
+//! reachable start–goal pairs, labels from the exact LTA* path, the input encoding the
+//! network and the Rust predictor share, and an on-disk format NumPy reads directly.
+//!
+//! ```
+//! use cnrrt_dataset::{DatasetOptions, build};
+//! let opts = DatasetOptions { maps: 2, pairs_per_map: 2, ..DatasetOptions::default() };
+//! let data = build(&opts, |_| {}).unwrap();
+//! assert_eq!(data.samples.len(), 4);
+//! assert_eq!(data.maps.len(), 2);
+//! ```
+#![forbid(unsafe_code)]
+#![deny(missing_docs)]
+
+mod build;
+mod encoding;
+pub mod npy;
+
+pub use build::{Dataset, DatasetError, DatasetOptions, MapRecord, Sample, Split, build, write};
+pub use encoding::{
+    CHANNELS, ENDPOINT_RADIUS, PATH_RADIUS, WAYPOINT_RADIUS, encode_input, path_mask, waypoint_mask,
+};

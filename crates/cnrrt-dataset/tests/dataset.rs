@@ -1,0 +1,168 @@
+//! The encoding, the labels and the on-disk format, checked against their definitions.
+use cnrrt_core::Point;
+use cnrrt_corners::convex_corners;
+use cnrrt_dataset::{
+    DatasetOptions, Split, build, encode_input, npy, path_mask, waypoint_mask, write,
+};
+use cnrrt_grid::{OccupancyGrid, segment_cells};
+
+fn small() -> DatasetOptions {
+    DatasetOptions {
+        maps: 10,
+        pairs_per_map: 3,
+        ..DatasetOptions::default()
+    }
+}
+
+fn unpack(row_bytes: &[u8], width: usize) -> Vec<u8> {
+    let per_row = width.div_ceil(8);
+    row_bytes
+        .chunks(per_row)
+        .flat_map(|r| (0..width).map(move |i| (r[i / 8] >> (7 - i % 8)) & 1))
+        .collect()
+}
+
+#[test]
+fn encoding_follows_its_definition() {
+    let g = OccupancyGrid::from_fn(30, 20, |r, c| (r * 7 + c * 3) % 5 == 0).unwrap();
+    let (s, t) = (Point::new(4.0, 5.0), Point::new(25.0, 17.0));
+    let x = encode_input(&g, &s, &t);
+    let n = 600;
+    assert_eq!(x.len(), 3 * n);
+    for r in 0..20 {
+        for c in 0..30 {
+            let i = r * 30 + c;
+            let occ = g.get(r, c).unwrap();
+            assert_eq!(x[i], if occ { 0.0 } else { 1.0 });
+            assert_eq!(x[n + i], if occ { 1.0 } else { 0.0 });
+            let p = Point::new(c as f64, r as f64);
+            let near = (p - s).norm() <= 3.0 || (p - t).norm() <= 3.0;
+            assert_eq!(x[2 * n + i], if near { 1.0 } else { 0.0 }, "({r}, {c})");
+        }
+    }
+}
+
+#[test]
+fn masks_follow_their_definitions() {
+    let g = OccupancyGrid::new(40, 30).unwrap();
+    let wps = [Point::new(10.0, 10.0), Point::new(38.0, 2.0)];
+    let m = waypoint_mask(&g, &wps);
+    for r in 0..30 {
+        for c in 0..40 {
+            let p = Point::new(c as f64, r as f64);
+            let inside = wps.iter().any(|w| (p - w).norm() <= 6.0);
+            assert_eq!(m[r * 40 + c], u8::from(inside));
+        }
+    }
+    let path = [
+        Point::new(1.0, 1.0),
+        Point::new(20.0, 25.0),
+        Point::new(35.0, 25.0),
+    ];
+    let pm = path_mask(&g, &path);
+    let touched: Vec<(i64, i64)> = path
+        .windows(2)
+        .flat_map(|s| segment_cells(&s[0], &s[1]))
+        .collect();
+    for r in 0..30i64 {
+        for c in 0..40i64 {
+            let near = touched
+                .iter()
+                .any(|&(tr, tc)| (((tr - r).pow(2) + (tc - c).pow(2)) as f64) <= 9.0);
+            assert_eq!(pm[(r * 40 + c) as usize], u8::from(near), "({r}, {c})");
+        }
+    }
+}
+
+#[test]
+fn built_dataset_is_deterministic_whatever_the_threads() {
+    let one = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap();
+    let two = rayon::ThreadPoolBuilder::new()
+        .num_threads(2)
+        .build()
+        .unwrap();
+    let a = one.install(|| build(&small(), |_| {})).unwrap();
+    let b = two.install(|| build(&small(), |_| {})).unwrap();
+    assert_eq!(a.maps, b.maps);
+    assert_eq!(a.samples, b.samples);
+}
+
+#[test]
+fn labels_come_from_the_exact_path_and_splits_are_by_map() {
+    let data = build(&small(), |_| {}).unwrap();
+    assert_eq!(data.maps.len(), 10);
+    assert_eq!(data.samples.len(), 30);
+    let w = data.options.generator.width;
+    for s in &data.samples {
+        let g = &data.maps[s.map].planning;
+        let corners = convex_corners(g);
+        for wp in &s.waypoints {
+            assert!(corners.iter().any(|c| c.point() == *wp));
+        }
+        let mask = unpack(&s.waypoint_mask, w);
+        for wp in &s.waypoints {
+            assert_eq!(mask[wp.y as usize * w + wp.x as usize], 1);
+        }
+        let pm = unpack(&s.path_mask, w);
+        for p in [s.start, s.goal] {
+            assert_eq!(pm[p.y as usize * w + p.x as usize], 1);
+        }
+        assert!(s.length >= (s.goal - s.start).norm());
+    }
+    let splits: Vec<Split> = data.maps.iter().map(|m| m.split).collect();
+    assert_eq!(splits.iter().filter(|&&s| s == Split::Train).count(), 8);
+    assert_eq!(splits[8], Split::Val);
+    assert_eq!(splits[9], Split::Test);
+    assert!(
+        data.maps.iter().all(|m| m.seed >= 10_000),
+        "benchmark seeds must not be trained on"
+    );
+}
+
+#[test]
+fn files_are_valid_npy_with_the_documented_shapes() {
+    let data = build(
+        &DatasetOptions {
+            maps: 3,
+            pairs_per_map: 2,
+            ..DatasetOptions::default()
+        },
+        |_| {},
+    )
+    .unwrap();
+    let dir = std::env::temp_dir().join(format!("cnrrt-dataset-{}", std::process::id()));
+    write(&data, &dir).unwrap();
+    for (file, shape, descr) in [
+        ("maps.npy", "(3, 224, 224)", "|u1"),
+        ("samples.npy", "(6, 5)", "<i4"),
+        ("waypoints.npy", "(6, 224, 28)", "|u1"),
+        ("paths.npy", "(6, 224, 28)", "|u1"),
+        ("encoding_check.npy", "(2, 3, 224, 224)", "<f4"),
+    ] {
+        let bytes = std::fs::read(dir.join(file)).unwrap();
+        assert_eq!(&bytes[..8], b"\x93NUMPY\x01\x00", "{file}");
+        let len = u16::from_le_bytes([bytes[8], bytes[9]]) as usize;
+        assert_eq!((10 + len) % 64, 0, "{file}: header not aligned");
+        let header = std::str::from_utf8(&bytes[10..10 + len]).unwrap();
+        assert!(
+            header.contains(&format!("'shape': {shape}")),
+            "{file}: {header}"
+        );
+        assert!(header.contains(descr), "{file}: {header}");
+        let count: usize = shape
+            .trim_matches(|c| c == '(' || c == ')')
+            .split(", ")
+            .map(|d| d.parse::<usize>().unwrap())
+            .product();
+        let size = if descr == "|u1" { 1 } else { 4 };
+        assert_eq!(bytes.len(), 10 + len + count * size, "{file}");
+    }
+    let index: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("index.json")).unwrap()).unwrap();
+    assert_eq!(index["samples"], 6);
+    assert_eq!(index["splits"]["train"], serde_json::json!([0, 1, 2]));
+    assert!(npy::write(&mut Vec::new(), &[2, 2], &[1u8, 2, 3]).is_err());
+}
