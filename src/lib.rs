@@ -16,6 +16,7 @@ pub use cnrrt_corners as corners;
 pub use cnrrt_grid as grid;
 pub use cnrrt_lta as lta;
 
+pub mod picture;
 mod planners;
 pub use planners::{PlanError, PlannerKind, Query, plan};
 

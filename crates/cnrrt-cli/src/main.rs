@@ -116,6 +116,9 @@ enum Command {
         /// Shortcut the path after planning (off in the paper).
         #[arg(long)]
         shortcut: bool,
+        /// Also draw the plan (obstacles, margin, corners, prediction, hull, tree, path) as SVG.
+        #[arg(long)]
+        svg: Option<PathBuf>,
         /// Print one JSON object.
         #[arg(long)]
         json: bool,
@@ -150,6 +153,46 @@ impl<E: std::fmt::Display> From<E> for Failure {
     fn from(e: E) -> Self {
         Failure(e.to_string())
     }
+}
+
+/// Draws a plan as SVG: corners always, the prediction and (for Convex-Neural RRT*) its
+/// corners and hull when a mask was given.
+fn write_picture(
+    file: &Path,
+    planner: PlannerKind,
+    query: &Query,
+    mask: Option<&Mask>,
+    s: &cnrrt::core::Solution,
+) -> Result<(), Failure> {
+    let corners = cnrrt_corners::convex_corners(&query.planning);
+    let mut picture = cnrrt::picture::Picture::new(&query.raw, &query.planning)
+        .corners(corners.iter().map(|c| c.point()).collect())
+        .tree(&s.tree)
+        .path(&s.path)
+        .endpoints(query.problem.start, query.problem.goal)
+        .title(format!(
+            "{planner}: {}",
+            if s.is_success() {
+                format!("length {:.1}", s.length)
+            } else {
+                "no path".to_string()
+            }
+        ));
+    if let Some(m) = mask {
+        picture = picture.mask(m);
+        if planner == PlannerKind::ConvexNeuralRrtStar {
+            let parts = cnrrt_corners::partition_corners(
+                &corners,
+                |c| m.get(c.row, c.col) == Some(true),
+                &query.problem,
+            );
+            picture = picture
+                .predicted(parts.predicted)
+                .hull(parts.hull.vertices().to_vec());
+        }
+    }
+    std::fs::write(file, picture.to_svg())
+        .map_err(|e| Failure(format!("{}: cannot write: {e}", file.display())))
 }
 
 /// `X,Y` as two finite numbers.
@@ -301,6 +344,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
             step,
             radius,
             shortcut,
+            svg,
             json,
         } => {
             let raw = load(&map)?;
@@ -316,7 +360,11 @@ fn run(cli: Cli) -> Result<(), Failure> {
             config.step = step.unwrap_or(config.step);
             config.radius = radius.unwrap_or(config.radius);
             config.shortcut = shortcut;
+            config.record_tree = svg.is_some();
             let s = plan(planner, &query, mask.as_ref(), &config, seed)?;
+            if let Some(file) = &svg {
+                write_picture(file, planner, &query, mask.as_ref(), &s)?;
+            }
             let finite = |v: f64| v.is_finite().then_some(v);
             if json {
                 let path: Vec<[f64; 2]> = s.path.iter().map(|p| [p.x, p.y]).collect();

@@ -557,3 +557,53 @@ fn plan_with_lta_star_reports_nodes_expanded_and_clean_failures() {
             .contains("success: false")
     );
 }
+
+#[test]
+fn plan_draws_an_svg_with_a_legend() {
+    let dir = scratch("svg");
+    let svg = dir.join("plan.svg");
+    let out = cnrrt(&[
+        "plan",
+        "--map",
+        &fixture("sparse/map1.png"),
+        "--start",
+        "0,82",
+        "--goal",
+        "204,6",
+        "--planner",
+        "rrt-star",
+        "--svg",
+        svg.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert!(text.starts_with("<svg") && text.trim_end().ends_with("</svg>"));
+    for needle in [
+        "polyline",
+        "<line",
+        "convex corner",
+        "safety margin",
+        "start",
+        "goal",
+    ] {
+        assert!(text.contains(needle), "{needle} missing");
+    }
+    let bad = cnrrt(&[
+        "plan",
+        "--map",
+        &fixture("sparse/map1.png"),
+        "--start",
+        "0,82",
+        "--goal",
+        "204,6",
+        "--planner",
+        "rrt-star",
+        "--svg",
+        "/nonexistent/dir/plan.svg",
+    ]);
+    assert_one_line_error(&bad, "plan.svg");
+}

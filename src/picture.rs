@@ -1,0 +1,299 @@
+//! Pictures of a plan (the paper's Figs. 4–8) as SVG: raw obstacles, the inflation margin,
+//! convex corners, the predicted region and its corners, the sampling hull, the tree, the
+//! path, start and goal, with a legend.
+use crate::core::Point;
+use crate::grid::{Mask, OccupancyGrid};
+use std::fmt::Write;
+
+/// What to draw; every layer but the map is optional.
+///
+/// ```
+/// use cnrrt::picture::Picture;
+/// use cnrrt::grid::OccupancyGrid;
+/// use cnrrt::core::Point;
+/// let raw = OccupancyGrid::from_ascii("....\n.##.\n....").unwrap();
+/// let svg = Picture::new(&raw, &raw)
+///     .path(&[Point::new(0.0, 0.0), Point::new(3.0, 0.0)])
+///     .endpoints(Point::new(0.0, 0.0), Point::new(3.0, 0.0))
+///     .title("example")
+///     .to_svg();
+/// assert!(svg.starts_with("<svg") && svg.contains("polyline"));
+/// ```
+#[derive(Clone, Debug)]
+pub struct Picture<'a> {
+    raw: &'a OccupancyGrid,
+    planning: &'a OccupancyGrid,
+    corners: Vec<Point>,
+    mask: Option<&'a Mask>,
+    predicted: Vec<Point>,
+    hull: Vec<Point>,
+    tree: &'a [[Point; 2]],
+    path: &'a [Point],
+    endpoints: Option<(Point, Point)>,
+    title: String,
+    scale: f64,
+}
+
+const LEGEND_WIDTH: f64 = 210.0;
+
+impl<'a> Picture<'a> {
+    /// A picture of `raw` and its planning grid `planning` (same size).
+    pub fn new(raw: &'a OccupancyGrid, planning: &'a OccupancyGrid) -> Self {
+        Self {
+            raw,
+            planning,
+            corners: Vec::new(),
+            mask: None,
+            predicted: Vec::new(),
+            hull: Vec::new(),
+            tree: &[],
+            path: &[],
+            endpoints: None,
+            title: String::new(),
+            scale: 3.0,
+        }
+    }
+    /// Convex corners (small red dots).
+    pub fn corners(mut self, corners: Vec<Point>) -> Self {
+        self.corners = corners;
+        self
+    }
+    /// The predicted region (translucent yellow).
+    pub fn mask(mut self, mask: &'a Mask) -> Self {
+        self.mask = Some(mask);
+        self
+    }
+    /// Predicted corners `C_p` (large red dots).
+    pub fn predicted(mut self, predicted: Vec<Point>) -> Self {
+        self.predicted = predicted;
+        self
+    }
+    /// The sampling hull's vertices (orange outline).
+    pub fn hull(mut self, hull: Vec<Point>) -> Self {
+        self.hull = hull;
+        self
+    }
+    /// The search tree's edges (thin blue).
+    pub fn tree(mut self, tree: &'a [[Point; 2]]) -> Self {
+        self.tree = tree;
+        self
+    }
+    /// The final path (thick green).
+    pub fn path(mut self, path: &'a [Point]) -> Self {
+        self.path = path;
+        self
+    }
+    /// Start (green disc) and goal (magenta disc).
+    pub fn endpoints(mut self, start: Point, goal: Point) -> Self {
+        self.endpoints = Some((start, goal));
+        self
+    }
+    /// A caption above the legend.
+    pub fn title(mut self, title: impl Into<String>) -> Self {
+        self.title = title.into();
+        self
+    }
+    /// Pixels per cell (3 by default).
+    pub fn scale(mut self, scale: f64) -> Self {
+        if scale.is_finite() && scale > 0.0 {
+            self.scale = scale;
+        }
+        self
+    }
+
+    fn px(&self, p: &Point) -> (f64, f64) {
+        ((p.x + 0.5) * self.scale, (p.y + 0.5) * self.scale)
+    }
+
+    /// Horizontal runs of cells where `f(row, col)` holds, as SVG rects.
+    fn runs(&self, out: &mut String, fill: &str, f: impl Fn(usize, usize) -> bool) {
+        let s = self.scale;
+        let _ = write!(out, "<g fill=\"{fill}\" shape-rendering=\"crispEdges\">");
+        for r in 0..self.raw.height() {
+            let mut c = 0;
+            while c < self.raw.width() {
+                if f(r, c) {
+                    let start = c;
+                    while c < self.raw.width() && f(r, c) {
+                        c += 1;
+                    }
+                    let _ = write!(
+                        out,
+                        "<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{s}\"/>",
+                        start as f64 * s,
+                        r as f64 * s,
+                        (c - start) as f64 * s
+                    );
+                } else {
+                    c += 1;
+                }
+            }
+        }
+        out.push_str("</g>\n");
+    }
+
+    /// The SVG document.
+    pub fn to_svg(&self) -> String {
+        let s = self.scale;
+        let (w, h) = (self.raw.width() as f64 * s, self.raw.height() as f64 * s);
+        let mut out = String::new();
+        let _ = writeln!(
+            out,
+            "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{}\" height=\"{}\" viewBox=\"0 0 {} {}\" font-family=\"sans-serif\" font-size=\"13\">",
+            w + LEGEND_WIDTH,
+            h.max(260.0),
+            w + LEGEND_WIDTH,
+            h.max(260.0)
+        );
+        let _ = writeln!(
+            out,
+            "<rect width=\"{w}\" height=\"{h}\" fill=\"white\" stroke=\"#444\"/>"
+        );
+        if let Some(mask) = self.mask {
+            self.runs(&mut out, "#ffd84d", |r, c| mask.get(r, c) == Some(true));
+        }
+        self.runs(&mut out, "#b8b8b8", |r, c| {
+            self.planning.get(r, c) == Some(true) && self.raw.get(r, c) == Some(false)
+        });
+        self.runs(&mut out, "#1a1a1a", |r, c| self.raw.get(r, c) == Some(true));
+        if self.hull.len() >= 2 {
+            let pts: Vec<String> = self
+                .hull
+                .iter()
+                .map(|p| {
+                    let (x, y) = self.px(p);
+                    format!("{x:.1},{y:.1}")
+                })
+                .collect();
+            let _ = writeln!(
+                out,
+                "<polygon points=\"{}\" fill=\"#ff8c00\" fill-opacity=\"0.08\" stroke=\"#ff8c00\" stroke-width=\"2\" stroke-dasharray=\"6 3\"/>",
+                pts.join(" ")
+            );
+        }
+        if !self.tree.is_empty() {
+            out.push_str("<g stroke=\"#4a90d9\" stroke-width=\"0.6\" stroke-opacity=\"0.7\">");
+            for [a, b] in self.tree {
+                let ((x1, y1), (x2, y2)) = (self.px(a), self.px(b));
+                let _ = write!(
+                    out,
+                    "<line x1=\"{x1:.1}\" y1=\"{y1:.1}\" x2=\"{x2:.1}\" y2=\"{y2:.1}\"/>"
+                );
+            }
+            out.push_str("</g>\n");
+        }
+        let dots = |out: &mut String, pts: &[Point], r: f64, fill: &str| {
+            let _ = write!(out, "<g fill=\"{fill}\">");
+            for p in pts {
+                let (x, y) = self.px(p);
+                let _ = write!(out, "<circle cx=\"{x:.1}\" cy=\"{y:.1}\" r=\"{r}\"/>");
+            }
+            out.push_str("</g>\n");
+        };
+        dots(&mut out, &self.corners, 0.45 * s, "#e0301e");
+        dots(&mut out, &self.predicted, 1.1 * s, "#b00000");
+        if self.path.len() >= 2 {
+            let pts: Vec<String> = self
+                .path
+                .iter()
+                .map(|p| {
+                    let (x, y) = self.px(p);
+                    format!("{x:.1},{y:.1}")
+                })
+                .collect();
+            let _ = writeln!(
+                out,
+                "<polyline points=\"{}\" fill=\"none\" stroke=\"#00a651\" stroke-width=\"{:.1}\" stroke-linejoin=\"round\"/>",
+                pts.join(" "),
+                s.max(2.0)
+            );
+        }
+        if let Some((a, b)) = self.endpoints {
+            dots(&mut out, &[a], 2.2 * s, "#00a651");
+            dots(&mut out, &[b], 2.2 * s, "#d4008f");
+        }
+        // Legend.
+        let lx = w + 12.0;
+        let mut y = 22.0;
+        if !self.title.is_empty() {
+            let _ = writeln!(
+                out,
+                "<text x=\"{lx}\" y=\"{y}\" font-weight=\"bold\">{}</text>",
+                escape(&self.title)
+            );
+            y += 24.0;
+        }
+        type Swatch = Box<dyn Fn(f64) -> String>;
+        let square = move |fill: &'static str| -> Swatch {
+            Box::new(move |y| {
+                format!(
+                    "<rect x=\"{lx}\" y=\"{}\" width=\"16\" height=\"12\" fill=\"{fill}\" stroke=\"#444\" stroke-width=\"0.5\"/>",
+                    y - 6.0
+                )
+            })
+        };
+        let disc = move |r: f64, fill: &'static str| -> Swatch {
+            Box::new(move |y| {
+                format!(
+                    "<circle cx=\"{}\" cy=\"{y}\" r=\"{r}\" fill=\"{fill}\"/>",
+                    lx + 8.0
+                )
+            })
+        };
+        let line = move |style: &'static str| -> Swatch {
+            Box::new(move |y| {
+                format!(
+                    "<line x1=\"{lx}\" y1=\"{y}\" x2=\"{}\" y2=\"{y}\" {style}/>",
+                    lx + 16.0
+                )
+            })
+        };
+        let mut items: Vec<(Swatch, &str)> = vec![
+            (square("#1a1a1a"), "obstacle"),
+            (square("#b8b8b8"), "safety margin"),
+        ];
+        if self.mask.is_some() {
+            items.push((square("#ffd84d"), "predicted region"));
+        }
+        if !self.corners.is_empty() {
+            items.push((disc(2.0, "#e0301e"), "convex corner"));
+        }
+        if !self.predicted.is_empty() {
+            items.push((disc(4.0, "#b00000"), "predicted corner"));
+        }
+        if self.hull.len() >= 2 {
+            items.push((
+                line("stroke=\"#ff8c00\" stroke-width=\"2\" stroke-dasharray=\"6 3\""),
+                "sampling hull",
+            ));
+        }
+        if !self.tree.is_empty() {
+            items.push((line("stroke=\"#4a90d9\" stroke-width=\"1\""), "tree"));
+        }
+        if self.path.len() >= 2 {
+            items.push((line("stroke=\"#00a651\" stroke-width=\"3\""), "path"));
+        }
+        if self.endpoints.is_some() {
+            items.push((disc(5.0, "#00a651"), "start"));
+            items.push((disc(5.0, "#d4008f"), "goal"));
+        }
+        for (swatch, label) in items {
+            let _ = writeln!(
+                out,
+                "{}<text x=\"{}\" y=\"{}\">{label}</text>",
+                swatch(y),
+                lx + 26.0,
+                y + 5.0
+            );
+            y += 22.0;
+        }
+        out.push_str("</svg>\n");
+        out
+    }
+}
+
+fn escape(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+}
