@@ -418,7 +418,14 @@ impl RrtStar {
         let dyn_validity: &dyn Validity = &DynValidity(validity);
         let mut stop = StopReason::MaxIterations;
 
-        for k in 0..cfg.max_iterations {
+        // Solved before the first iteration (the start sees the goal within r_near).
+        let iterations_to_run = if cfg.stop_at_first_solution && best.is_some() {
+            stop = StopReason::FirstSolution;
+            0
+        } else {
+            cfg.max_iterations
+        };
+        for k in 0..iterations_to_run {
             if let Some(limit) = cfg.time_limit
                 && started.elapsed() >= limit
             {
@@ -482,7 +489,10 @@ impl RrtStar {
         let mut solution = match best {
             Some((_, node)) => {
                 let mut path = tree.path_to(node);
-                path.push(goal);
+                // A node steered exactly onto the goal is already the path's last point.
+                if path.last() != Some(&goal) {
+                    path.push(goal);
+                }
                 let raw_length = crate::path_length(&path);
                 if cfg.shortcut {
                     path = shortcut_path(&path, validity);

@@ -128,9 +128,11 @@ impl Ellipse {
     /// finite or too small to reach the goal.
     pub fn new(start: Point, goal: Point, cost: f64) -> Option<Self> {
         let c_min = nalgebra::distance(&start, &goal);
-        if !cost.is_finite() || cost < c_min {
+        // A path along the start–goal line can sum a few ulps below c_min: treat it as c_min.
+        if !cost.is_finite() || cost < c_min * (1.0 - 1e-12) {
             return None;
         }
+        let cost = cost.max(c_min);
         let axis = if c_min > 0.0 {
             ((goal.x - start.x) / c_min, (goal.y - start.y) / c_min)
         } else {

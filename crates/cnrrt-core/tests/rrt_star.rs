@@ -341,3 +341,38 @@ fn shrinking_radius_still_solves() {
     assert!(s.is_success());
     assert!(s.length >= wall_optimum() - 1e-9 && s.length <= 1.3 * wall_optimum());
 }
+
+#[test]
+fn first_solution_before_the_loop_stops_at_once_and_goal_is_not_repeated() {
+    let bounds = Bounds::new(Point::new(0.0, 0.0), Point::new(100.0, 100.0)).unwrap();
+    let near = Problem::new(Point::new(20.0, 20.0), Point::new(25.0, 24.0), bounds).unwrap();
+    let cfg = RrtStarConfig {
+        stop_at_first_solution: true,
+        ..RrtStarConfig::paper()
+    };
+    let s = RrtStar::new(cfg)
+        .unwrap()
+        .plan(&near, &Wall, &Uniform, 0)
+        .unwrap();
+    assert_eq!(
+        (s.iterations, s.stop_reason),
+        (0, StopReason::FirstSolution)
+    );
+    // A heavy goal bias steers nodes exactly onto the goal: the goal must appear once.
+    let problem = wall_problem();
+    let cfg = RrtStarConfig {
+        goal_bias: 0.5,
+        max_iterations: 3000,
+        ..RrtStarConfig::paper()
+    };
+    for seed in 0..5 {
+        let s = RrtStar::new(cfg.clone())
+            .unwrap()
+            .plan(&problem, &Wall, &Uniform, seed)
+            .unwrap();
+        if s.is_success() {
+            let n = s.path.len();
+            assert_ne!(s.path[n - 2], s.path[n - 1], "seed {seed}: goal repeated");
+        }
+    }
+}

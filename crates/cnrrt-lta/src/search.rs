@@ -463,8 +463,13 @@ impl Search<'_> {
             let t = k as f64 * step;
             // Points of a segment between valid points lie in [−0.5, size − 0.5): + 0.5 and
             // truncation is the floor, and the cell index is in range.
-            let col = (c.x + t * b.0 + 0.5) as usize;
-            let row = (c.y + t * b.1 + 0.5) as usize;
+            let (x, y) = (c.x + t * b.0 + 0.5, c.y + t * b.1 + 0.5);
+            // A probe within rounding distance of a cell boundary proves nothing: skip it.
+            let near_edge = |v: f64| (v - v.round()).abs() < 1e-9;
+            if near_edge(x) || near_edge(y) {
+                return false;
+            }
+            let (col, row) = (x as usize, y as usize);
             row < h && col < w && cells[row * w + col]
         })
     }
