@@ -454,7 +454,13 @@ impl Search<'_> {
     /// [`PROBE_SPACING`] cells) lies in an occupied cell: then the segment touches that cell
     /// and is invalid. A cheap, exact rejection (it never rejects a valid segment); what it
     /// misses the full check catches.
-    fn certainly_blocked(&self, c: &Point, b: (f64, f64), length: f64) -> bool {
+    ///
+    /// Between two cell centres (integer coordinates) a probe's exact position has a
+    /// denominator of at most 8, so it lies on a cell boundary — where it touches both cells,
+    /// either of which proves the segment invalid — or at least 1/16 from one: rounding cannot
+    /// move it into a cell the segment does not touch. From an arbitrary start (`integral`
+    /// false) a probe within rounding distance of a boundary is skipped instead.
+    fn certainly_blocked(&self, c: &Point, b: (f64, f64), length: f64, integral: bool) -> bool {
         let (w, h) = (self.grid.width(), self.grid.height());
         let cells = self.grid.cells();
         let probes = ((length / PROBE_SPACING) as usize).clamp(1, 7);
@@ -462,14 +468,13 @@ impl Search<'_> {
         (1..=probes).any(|k| {
             let t = k as f64 * step;
             // Points of a segment between valid points lie in [−0.5, size − 0.5): + 0.5 and
-            // truncation is the floor, and the cell index is in range.
+            // truncation is the floor (no libm call in this hot loop), and the index is in range.
             let (x, y) = (c.x + t * b.0 + 0.5, c.y + t * b.1 + 0.5);
-            // A probe within rounding distance of a cell boundary proves nothing: skip it.
-            let near_edge = |v: f64| (v - v.round()).abs() < 1e-9;
-            if near_edge(x) || near_edge(y) {
+            let (col, row) = (x as usize, y as usize);
+            let near_edge = |v: f64, k: usize| !(1e-9..=1.0 - 1e-9).contains(&(v - k as f64));
+            if !integral && (near_edge(x, col) || near_edge(y, row)) {
                 return false;
             }
-            let (col, row) = (x as usize, y as usize);
             row < h && col < w && cells[row * w + col]
         })
     }
@@ -525,6 +530,7 @@ impl Search<'_> {
                 best = to_goal;
                 best_parent = e.node;
             }
+            let integral = c.x == c.x.trunc() && c.y == c.y.trunc();
             let incoming = (tangent && e.parent != u32::MAX).then(|| {
                 let u = points[e.parent as usize];
                 (c.x - u.x, c.y - u.y)
@@ -559,7 +565,7 @@ impl Search<'_> {
                 {
                     continue;
                 }
-                if self.certainly_blocked(&c, b, d) {
+                if self.certainly_blocked(&c, b, d, integral) {
                     continue;
                 }
                 let g = e.g + d;
