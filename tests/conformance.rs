@@ -180,3 +180,39 @@ fn learned_planners_without_a_prediction_are_typed_errors() {
     assert!("rrt".parse::<PlannerKind>().is_err());
     let _ = OccupancyGrid::new(1, 1);
 }
+
+#[test]
+fn planners_are_send_and_sync_and_plan_identically_from_several_threads() {
+    fn assert_send_sync<T: Send + Sync>() {}
+    assert_send_sync::<cnrrt::core::RrtStar>();
+    assert_send_sync::<cnrrt::core::ConvexHybrid>();
+    assert_send_sync::<cnrrt::core::NeuralInformed>();
+    assert_send_sync::<Query>();
+    assert_send_sync::<Mask>();
+    let (_, q) = queries().remove(12);
+    let mask = band_mask(&q);
+    let kinds = [
+        PlannerKind::RrtStar,
+        PlannerKind::ConvexNeuralRrtStar,
+        PlannerKind::LtaStar,
+    ];
+    let alone: Vec<Vec<Point>> = kinds
+        .iter()
+        .map(|&k| plan(k, &q, Some(&mask), &k.paper_config(), 5).unwrap().path)
+        .collect();
+    std::thread::scope(|scope| {
+        let handles: Vec<_> = (0..4)
+            .map(|_| {
+                scope.spawn(|| {
+                    kinds
+                        .iter()
+                        .map(|&k| plan(k, &q, Some(&mask), &k.paper_config(), 5).unwrap().path)
+                        .collect::<Vec<_>>()
+                })
+            })
+            .collect();
+        for h in handles {
+            assert_eq!(h.join().unwrap(), alone);
+        }
+    });
+}
