@@ -333,14 +333,21 @@ struct Buckets {
 fn grid_distances(grid: &OccupancyGrid, goal: &Point, stop_at: &Point) -> Option<Vec<u32>> {
     let (w, h) = (grid.width(), grid.height());
     let (pw, ph) = (w + 2, h + 2);
-    // A blocked border of one cell: no bounds tests in the inner loop.
-    let mut blocked = vec![true; pw * ph];
-    for (r, row) in grid.cells().chunks_exact(w).enumerate() {
-        blocked[(r + 1) * pw + 1..(r + 1) * pw + 1 + w].copy_from_slice(row);
-    }
+    // Occupied cells and a one-cell border get distance 0, which no relaxation can lower:
+    // one load and one comparison per neighbour, and no bounds tests beyond the slice's.
     let padded = |p: &Point| grid.cell_of(p).map(|(r, c)| (r + 1) * pw + c + 1);
     let (goal_i, stop_i) = (padded(goal)?, padded(stop_at)?);
-    let mut dist = vec![u32::MAX; pw * ph];
+    let mut dist = vec![0u32; pw * ph];
+    for (r, row) in grid.cells().chunks_exact(w).enumerate() {
+        for (d, &occ) in dist[(r + 1) * pw + 1..(r + 1) * pw + 1 + w]
+            .iter_mut()
+            .zip(row)
+        {
+            if !occ {
+                *d = u32::MAX;
+            }
+        }
+    }
     let steps: [(isize, u32); 8] = [
         (-(pw as isize), 5),
         (pw as isize, 5),
@@ -359,8 +366,11 @@ fn grid_distances(grid: &OccupancyGrid, goal: &Point, stop_at: &Point) -> Option
     let mut reached = None;
     'fill: while pending > 0 {
         let slot = (d % 8) as usize;
-        while let Some(i) = buckets[slot].pop() {
-            pending -= 1;
+        // Relaxations from distance d land in slots d + 5 and d + 7, never in d's own: the
+        // bucket can be taken whole and handed back empty (keeping its allocation).
+        let current = std::mem::take(&mut buckets[slot]);
+        pending -= current.len();
+        for &i in &current {
             let i = i as usize;
             if dist[i] != d {
                 continue; // stale
@@ -372,13 +382,16 @@ fn grid_distances(grid: &OccupancyGrid, goal: &Point, stop_at: &Point) -> Option
             for (off, cost) in steps {
                 let j = (i as isize + off) as usize;
                 let nd = d + cost;
-                if !blocked[j] && nd < dist[j] {
+                if nd < dist[j] {
                     dist[j] = nd;
                     buckets[(nd % 8) as usize].push(j as u32);
                     pending += 1;
                 }
             }
         }
+        let mut current = current;
+        current.clear();
+        buckets[slot] = current;
         d += 1;
     }
     let f = reached?;
