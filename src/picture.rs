@@ -105,6 +105,18 @@ impl<'a> Picture<'a> {
         ((p.x + 0.5) * self.scale, (p.y + 0.5) * self.scale)
     }
 
+    /// `points` as an SVG `points` attribute value.
+    fn points_attr(&self, points: &[Point]) -> String {
+        let pts: Vec<String> = points
+            .iter()
+            .map(|p| {
+                let (x, y) = self.px(p);
+                format!("{x:.1},{y:.1}")
+            })
+            .collect();
+        pts.join(" ")
+    }
+
     /// Horizontal runs of cells where `f(row, col)` holds, as SVG rects.
     fn runs(&self, out: &mut String, fill: &str, f: impl Fn(usize, usize) -> bool) {
         let s = self.scale;
@@ -157,18 +169,11 @@ impl<'a> Picture<'a> {
         });
         self.runs(&mut out, "#1a1a1a", |r, c| self.raw.get(r, c) == Some(true));
         if self.hull.len() >= 2 {
-            let pts: Vec<String> = self
-                .hull
-                .iter()
-                .map(|p| {
-                    let (x, y) = self.px(p);
-                    format!("{x:.1},{y:.1}")
-                })
-                .collect();
+            let pts = self.points_attr(&self.hull);
             let _ = writeln!(
                 out,
                 "<polygon points=\"{}\" fill=\"#ff8c00\" fill-opacity=\"0.08\" stroke=\"#ff8c00\" stroke-width=\"2\" stroke-dasharray=\"6 3\"/>",
-                pts.join(" ")
+                pts
             );
         }
         if !self.tree.is_empty() {
@@ -193,18 +198,11 @@ impl<'a> Picture<'a> {
         dots(&mut out, &self.corners, 0.45 * s, "#e0301e");
         dots(&mut out, &self.predicted, 1.1 * s, "#b00000");
         if self.path.len() >= 2 {
-            let pts: Vec<String> = self
-                .path
-                .iter()
-                .map(|p| {
-                    let (x, y) = self.px(p);
-                    format!("{x:.1},{y:.1}")
-                })
-                .collect();
+            let pts = self.points_attr(self.path);
             let _ = writeln!(
                 out,
                 "<polyline points=\"{}\" fill=\"none\" stroke=\"#00a651\" stroke-width=\"{:.1}\" stroke-linejoin=\"round\"/>",
-                pts.join(" "),
+                pts,
                 s.max(2.0)
             );
         }

@@ -21,30 +21,10 @@ const FAR: u64 = u64::MAX / 4;
 /// ```
 pub fn squared_distance_transform(grid: &OccupancyGrid) -> Vec<u64> {
     let (w, h) = (grid.width(), grid.height());
-    let cells = grid.cells();
-    // Pass 1: per column, the distance in rows to the nearest occupied cell (row-major sweeps,
-    // so memory is read in order). `u32::MAX` means "no occupied cell in this column".
+    // Pass 1: per column, the distance in rows to the nearest occupied cell; `u32::MAX`
+    // means "no occupied cell in this column".
     const NONE: u32 = u32::MAX;
-    let mut vertical = vec![NONE; w * h];
-    for (v, &occ) in vertical[..w].iter_mut().zip(&cells[..w]) {
-        if occ {
-            *v = 0;
-        }
-    }
-    for r in 1..h {
-        let (above, here) = vertical.split_at_mut(r * w);
-        let above = &above[(r - 1) * w..];
-        let row = &cells[r * w..(r + 1) * w];
-        for ((v, &a), &occ) in here[..w].iter_mut().zip(above).zip(row) {
-            *v = if occ { 0 } else { a.saturating_add(1) };
-        }
-    }
-    for r in (0..h.saturating_sub(1)).rev() {
-        let (here, below) = vertical.split_at_mut((r + 1) * w);
-        for (v, &b) in here[r * w..].iter_mut().zip(&below[..w]) {
-            *v = (*v).min(b.saturating_add(1));
-        }
-    }
+    let vertical = column_distances(grid, NONE);
     // Pass 2: per row, the lower envelope of the parabolas f(q) + (c − q)².
     let mut out = vec![FAR; w * h];
     let mut f = vec![0i64; w];
@@ -64,6 +44,35 @@ pub fn squared_distance_transform(grid: &OccupancyGrid) -> Vec<u64> {
         }
     }
     out
+}
+
+/// Per column, the distance in rows from each cell to the nearest occupied cell, capped at
+/// `cap` (distances that reach the cap stay there), row-major. Two row-major sweeps (down,
+/// then up), so memory is read in order.
+fn column_distances(grid: &OccupancyGrid, cap: u32) -> Vec<u32> {
+    let (w, h) = (grid.width(), grid.height());
+    let cells = grid.cells();
+    let mut vertical = vec![cap; w * h];
+    for (v, &occ) in vertical[..w].iter_mut().zip(&cells[..w]) {
+        if occ {
+            *v = 0;
+        }
+    }
+    for r in 1..h {
+        let (above, here) = vertical.split_at_mut(r * w);
+        let above = &above[(r - 1) * w..];
+        let row = &cells[r * w..(r + 1) * w];
+        for ((v, &a), &occ) in here[..w].iter_mut().zip(above).zip(row) {
+            *v = if occ { 0 } else { a.saturating_add(1).min(cap) };
+        }
+    }
+    for r in (0..h.saturating_sub(1)).rev() {
+        let (here, below) = vertical.split_at_mut((r + 1) * w);
+        for (v, &b) in here[r * w..].iter_mut().zip(&below[..w]) {
+            *v = (*v).min(b.saturating_add(1).min(cap));
+        }
+    }
+    vertical
 }
 
 /// One row of the transform: `out[c] = min_q f[q] + (c − q)²` over the `f[q] ≥ 0` (at least
@@ -165,7 +174,6 @@ pub fn inflate(raw: &OccupancyGrid, margin: f64) -> Result<OccupancyGrid, GridEr
 /// union of these intervals.
 fn truncated_transform(grid: &OccupancyGrid, t: u64) -> Vec<bool> {
     let (w, h) = (grid.width(), grid.height());
-    let cells = grid.cells();
     // Distances beyond the map's extent behave like "never": cap there so the table is small.
     let cap = t.isqrt().min(w.max(h) as u64) as u32 + 1;
     // half[d] = ⌊√(t − d²)⌋ for d < cap; half[cap] sends the interval out of reach.
@@ -179,26 +187,7 @@ fn truncated_transform(grid: &OccupancyGrid, t: u64) -> Vec<bool> {
             }
         })
         .collect();
-    let mut vertical = vec![cap; w * h];
-    for (v, &occ) in vertical[..w].iter_mut().zip(&cells[..w]) {
-        if occ {
-            *v = 0;
-        }
-    }
-    for r in 1..h {
-        let (above, here) = vertical.split_at_mut(r * w);
-        let above = &above[(r - 1) * w..];
-        let row = &cells[r * w..(r + 1) * w];
-        for ((v, &a), &occ) in here[..w].iter_mut().zip(above).zip(row) {
-            *v = if occ { 0 } else { (a + 1).min(cap) };
-        }
-    }
-    for r in (0..h.saturating_sub(1)).rev() {
-        let (here, below) = vertical.split_at_mut((r + 1) * w);
-        for (v, &b) in here[r * w..].iter_mut().zip(&below[..w]) {
-            *v = (*v).min(b + 1);
-        }
-    }
+    let vertical = column_distances(grid, cap);
     let mut out = vec![false; w * h];
     for (vrow, orow) in vertical.chunks_exact(w).zip(out.chunks_exact_mut(w)) {
         let mut reach = far;
