@@ -47,7 +47,8 @@ pub fn squared_distance_transform(grid: &OccupancyGrid) -> Vec<u64> {
 }
 
 /// Per column, the distance in rows from each cell to the nearest occupied cell, capped at
-/// `cap` (distances that reach the cap stay there), row-major. Two row-major sweeps (down,
+/// `cap ≥ 1` (distances that reach the cap stay there; `a.min(cap − 1) + 1` is a capped
+/// increment that never overflows and vectorises), row-major. Two row-major sweeps (down,
 /// then up), so memory is read in order.
 fn column_distances(grid: &OccupancyGrid, cap: u32) -> Vec<u32> {
     let (w, h) = (grid.width(), grid.height());
@@ -63,13 +64,13 @@ fn column_distances(grid: &OccupancyGrid, cap: u32) -> Vec<u32> {
         let above = &above[(r - 1) * w..];
         let row = &cells[r * w..(r + 1) * w];
         for ((v, &a), &occ) in here[..w].iter_mut().zip(above).zip(row) {
-            *v = if occ { 0 } else { a.saturating_add(1).min(cap) };
+            *v = if occ { 0 } else { a.min(cap - 1) + 1 };
         }
     }
     for r in (0..h.saturating_sub(1)).rev() {
         let (here, below) = vertical.split_at_mut((r + 1) * w);
         for (v, &b) in here[r * w..].iter_mut().zip(&below[..w]) {
-            *v = (*v).min(b.saturating_add(1).min(cap));
+            *v = (*v).min(b.min(cap - 1) + 1);
         }
     }
     vertical
