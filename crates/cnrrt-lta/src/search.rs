@@ -538,7 +538,7 @@ impl Search<'_> {
             *expanded += 1;
             let c = points[v];
             // The goal, eagerly: one check, and a tighter bound for everything after.
-            let to_goal = e.g + h[v];
+            let to_goal = e.g + nalgebra_distance(&c, &goal);
             if to_goal < best && self.grid.is_valid_segment(&c, &goal) {
                 best = to_goal;
                 best_parent = e.node;
