@@ -29,7 +29,7 @@ fn paper_query(c: &mut Criterion) {
     c.bench_function("rrt_star_1000_hard_map1", |b| {
         b.iter(|| {
             planner
-                .plan(black_box(&q.problem), &q.planning, &Uniform, 7)
+                .plan(black_box(&q.problem), &q.planning, &Uniform, 3)
                 .unwrap()
         })
     });
@@ -51,7 +51,7 @@ fn scaling(c: &mut Criterion) {
             group.bench_with_input(BenchmarkId::new(label, n), &n, |b, _| {
                 b.iter(|| {
                     planner
-                        .plan(black_box(&q.problem), &q.planning, &Uniform, 7)
+                        .plan(black_box(&q.problem), &q.planning, &Uniform, 3)
                         .unwrap()
                 })
             });

@@ -8,14 +8,19 @@ use std::error::Error;
 use std::process::ExitCode;
 
 fn run(path: &str, margin: f64) -> Result<(), Box<dyn Error>> {
+    use std::io::Write;
+    // Write through a handle so a closed pipe (`| head`) is an error we ignore, not a panic.
+    let mut out = std::io::stdout().lock();
     let raw = io::load_map(path)?;
     let planning = raw.inflate(margin)?;
-    println!("{path}: {} x {} cells", raw.width(), raw.height());
-    println!(
+    writeln!(out, "{path}: {} x {} cells", raw.width(), raw.height()).ok();
+    writeln!(
+        out,
         "occupied: {:.4} raw, {:.4} with margin {margin}",
         raw.occupied_fraction(),
         planning.occupied_fraction()
-    );
+    )
+    .ok();
     // The first and last free cells in row-major order: can one see the other?
     let mut free = (0..planning.height())
         .flat_map(|r| (0..planning.width()).map(move |c| (r, c)))
@@ -24,10 +29,12 @@ fn run(path: &str, margin: f64) -> Result<(), Box<dyn Error>> {
     if let Some(a) = free.next() {
         let b = free.next_back().unwrap_or(a);
         let valid = planning.is_valid_segment(&a, &b);
-        println!(
+        writeln!(
+            out,
             "segment ({}, {}) -> ({}, {}) valid: {valid}",
             a.x, a.y, b.x, b.y
-        );
+        )
+        .ok();
     }
     Ok(())
 }

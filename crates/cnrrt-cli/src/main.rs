@@ -12,6 +12,28 @@ use cnrrt_grid::{DEFAULT_MARGIN, Mask, OccupancyGrid, io};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
+/// Writes to stdout; a closed pipe (`cnrrt corners ... | head`) ends the program quietly
+/// instead of panicking, any other write error is reported on stderr.
+fn write_stdout(args: std::fmt::Arguments<'_>) {
+    use std::io::Write;
+    let mut stdout = std::io::stdout().lock();
+    if let Err(e) = stdout.write_fmt(args).and_then(|()| stdout.flush()) {
+        if e.kind() != std::io::ErrorKind::BrokenPipe {
+            eprintln!("error: cannot write to stdout: {e}");
+            std::process::exit(1);
+        }
+        std::process::exit(0);
+    }
+}
+
+macro_rules! out {
+    ($($t:tt)*) => { write_stdout(format_args!($($t)*)) };
+}
+
+macro_rules! outln {
+    ($($t:tt)*) => { write_stdout(format_args!("{}\n", format_args!($($t)*))) };
+}
+
 #[derive(Parser)]
 #[command(
     name = "cnrrt",
@@ -265,18 +287,18 @@ fn run(cli: Cli) -> Result<(), Failure> {
                     obj["margin"] = serde_json::json!(m);
                     obj["inflated_occupied_fraction"] = serde_json::json!(g.occupied_fraction());
                 }
-                println!("{obj}");
+                outln!("{obj}");
             } else {
-                println!("map: {}", map.display());
-                println!(
+                outln!("map: {}", map.display());
+                outln!(
                     "size: {} x {} (width x height)",
                     grid.width(),
                     grid.height()
                 );
-                println!("occupied: {:.4}", grid.occupied_fraction());
+                outln!("occupied: {:.4}", grid.occupied_fraction());
                 if let (Some(m), Some(g)) = (margin, &inflated) {
-                    println!("margin: {m}");
-                    println!("inflated occupied: {:.4}", g.occupied_fraction());
+                    outln!("margin: {m}");
+                    outln!("inflated occupied: {:.4}", g.occupied_fraction());
                 }
             }
             Ok(())
@@ -292,7 +314,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
             if json {
                 let points: Vec<[f64; 2]> =
                     corners.iter().map(|c| [c.point().x, c.point().y]).collect();
-                println!(
+                outln!(
                     "{}",
                     serde_json::json!({ "margin": margin, "corners": points })
                 );
@@ -301,7 +323,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 for c in &corners {
                     out.push_str(&format!("{},{}\n", c.col, c.row));
                 }
-                print!("{out}");
+                out!("{out}");
             }
             Ok(())
         }
@@ -322,7 +344,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 let name = relative_to(&out, &path);
                 write_json(&path, &[map.scenario(name)])?;
             }
-            println!(
+            outln!(
                 "{}: {density} seed {seed}, start {},{} goal {},{}",
                 out.display(),
                 map.start.x,
@@ -382,19 +404,19 @@ fn run(cli: Cli) -> Result<(), Failure> {
                     "time_s": s.elapsed.as_secs_f64(),
                     "iterations": s.iterations,
                 });
-                println!("{out}");
+                outln!("{out}");
             } else {
-                println!("planner: {planner}");
-                println!("success: {}", s.is_success());
+                outln!("planner: {planner}");
+                outln!("success: {}", s.is_success());
                 if s.is_success() {
-                    println!("length: {:.3}", s.length);
-                    println!("smoothness: {:.3}", s.smoothness);
+                    outln!("length: {:.3}", s.length);
+                    outln!("smoothness: {:.3}", s.smoothness);
                     let pts: Vec<String> =
                         s.path.iter().map(|p| format!("{},{}", p.x, p.y)).collect();
-                    println!("path: {}", pts.join(" "));
+                    outln!("path: {}", pts.join(" "));
                 }
-                println!("iterations: {}", s.iterations);
-                println!("time: {:.6} s", s.elapsed.as_secs_f64());
+                outln!("iterations: {}", s.iterations);
+                outln!("time: {:.6} s", s.elapsed.as_secs_f64());
             }
             Ok(())
         }
@@ -421,7 +443,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
             let data = cnrrt_dataset::build(&options, |done| bar.set_position(done as u64))?;
             bar.finish_and_clear();
             cnrrt_dataset::write(&data, &out)?;
-            println!(
+            outln!(
                 "{}: {} maps, {} samples in {:.1} s ({} threads)",
                 out.display(),
                 data.maps.len(),
@@ -433,7 +455,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
         }
         Command::Fixtures { out } => {
             let scenarios = write_fixtures(&out)?;
-            println!(
+            outln!(
                 "{}: {} maps and scenarios.json",
                 out.display(),
                 scenarios.len()
@@ -449,7 +471,7 @@ fn main() -> ExitCode {
         Err(e) => {
             use clap::error::ErrorKind;
             if matches!(e.kind(), ErrorKind::DisplayHelp | ErrorKind::DisplayVersion) {
-                print!("{e}");
+                out!("{e}");
                 return ExitCode::SUCCESS;
             }
             // One line: clap's message (which names the argument and what was expected),
