@@ -612,8 +612,15 @@ fn plan_draws_an_svg_with_a_legend() {
 fn a_closed_pipe_ends_quietly() {
     use std::io::Read;
     use std::process::Stdio;
+    // Isolated cells every 3 cells: 8 corners each, megabytes of output, far more than a pipe
+    // buffers, so the writer meets the closed pipe.
+    let dir = scratch("pipe");
+    let dots =
+        cnrrt_grid::OccupancyGrid::from_fn(600, 600, |r, c| r % 3 == 1 && c % 3 == 1).unwrap();
+    let map = dir.join("dots.png");
+    cnrrt_grid::io::save_map(&dots, &map).unwrap();
     let mut child = Command::new(env!("CARGO_BIN_EXE_cnrrt"))
-        .args(["corners", "--map", &fixture("hard/map1.png")])
+        .args(["corners", "--map", map.to_str().unwrap(), "--margin", "0"])
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
         .spawn()
