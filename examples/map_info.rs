@@ -1,6 +1,6 @@
 //! Load a map file, inflate it and check a segment: the smallest use of the workspace.
 //!
-//! `cargo run --example map_info -- ../shared/data/movingai/Berlin_0_256.map 2`
+//! `cargo run --example map_info -- fixtures/movingai/Berlin_0_256.map 2`
 //! (any `.png`, `.pgm`, ROS `.yaml` or Moving AI `.map`; the margin defaults to 2 cells).
 use cnrrt::core::{Point, Validity};
 use cnrrt::grid::{DEFAULT_MARGIN, io};
