@@ -2,7 +2,7 @@
 //! learned planners, a predicted region), get the common [`Solution`].
 use crate::core::{
     ConfigError, ConvexHybrid, CornerSets, Informed, Neural, NeuralInformed, Point, Problem,
-    ProblemError, RrtStar, RrtStarConfig, Solution, Uniform, Validity,
+    ProblemError, RrtStar, RrtStarConfig, Solution, Uniform,
 };
 use crate::corners::{convex_corners, partition_corners};
 use crate::grid::{GridError, Mask, OccupancyGrid};
@@ -159,15 +159,7 @@ impl Query {
     ) -> Result<Self, PlanError> {
         let planning = raw.inflate(margin)?;
         let problem = Problem::new(start, goal, planning.bounds())?;
-        for (which, p) in [("start", start), ("goal", goal)] {
-            if !planning.is_valid_point(&p) {
-                return Err(ProblemError::InCollision {
-                    which,
-                    point: [p.x, p.y],
-                }
-                .into());
-            }
-        }
+        problem.check_valid(&planning)?;
         Ok(Self {
             raw,
             planning,

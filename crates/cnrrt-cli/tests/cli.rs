@@ -30,6 +30,15 @@ fn assert_one_line_error(out: &Output, needle: &str) {
     assert!(out.stdout.is_empty());
 }
 
+/// A JSON `[[x, y], ...]` array as points.
+fn json_path(v: &serde_json::Value) -> Vec<cnrrt_core::Point> {
+    v.as_array()
+        .expect("an array of points")
+        .iter()
+        .map(|p| cnrrt_core::Point::new(p[0].as_f64().unwrap(), p[1].as_f64().unwrap()))
+        .collect()
+}
+
 fn write_ascii_map(dir: &Path) -> PathBuf {
     // 10×6 with a 2×2 block: 4 of 60 cells occupied.
     let grid = cnrrt_grid::OccupancyGrid::from_ascii(
@@ -316,12 +325,7 @@ fn plan_prints_the_spec_json_and_is_reproducible() {
     assert_eq!(v["iterations"], 1000);
     assert_eq!(v["start"], serde_json::json!([82.0, 26.0]));
     assert_eq!(v["success"], true);
-    let path: Vec<cnrrt_core::Point> = v["path"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|p| cnrrt_core::Point::new(p[0].as_f64().unwrap(), p[1].as_f64().unwrap()))
-        .collect();
+    let path = json_path(&v["path"]);
     assert_eq!(path.first(), Some(&cnrrt_core::Point::new(82.0, 26.0)));
     assert_eq!(path.last(), Some(&cnrrt_core::Point::new(206.0, 116.0)));
     let planning = cnrrt_grid::io::load_map(&map)
@@ -506,12 +510,7 @@ fn plan_with_lta_star_reports_nodes_expanded_and_clean_failures() {
             .unwrap()
             .inflate(2.0)
             .unwrap();
-        let path: Vec<cnrrt_core::Point> = v["path"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .map(|p| cnrrt_core::Point::new(p[0].as_f64().unwrap(), p[1].as_f64().unwrap()))
-            .collect();
+        let path = json_path(&v["path"]);
         assert!(cnrrt_grid::reference::is_valid_path_brute_force(
             &planning, &path
         ));

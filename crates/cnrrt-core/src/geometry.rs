@@ -99,6 +99,35 @@ impl Problem {
         })
     }
 
+    /// Checks that start and goal are valid points of `validity`: the first that is not is
+    /// [`ProblemError::InCollision`], naming it.
+    ///
+    /// ```
+    /// use cnrrt_core::{Bounds, Point, Problem, Validity};
+    /// struct LeftHalf;
+    /// impl Validity for LeftHalf {
+    ///     fn is_valid_point(&self, p: &Point) -> bool { p.x < 5.0 }
+    ///     fn is_valid_segment(&self, a: &Point, b: &Point) -> bool { a.x < 5.0 && b.x < 5.0 }
+    /// }
+    /// let b = Bounds::new(Point::new(0.0, 0.0), Point::new(10.0, 10.0)).unwrap();
+    /// let p = Problem::new(Point::new(1.0, 1.0), Point::new(8.0, 1.0), b).unwrap();
+    /// assert!(p.check_valid(&LeftHalf).unwrap_err().to_string().contains("goal"));
+    /// ```
+    pub fn check_valid<V: crate::Validity + ?Sized>(
+        &self,
+        validity: &V,
+    ) -> Result<(), ProblemError> {
+        for (which, p) in [("start", self.start), ("goal", self.goal)] {
+            if !validity.is_valid_point(&p) {
+                return Err(ProblemError::InCollision {
+                    which,
+                    point: [p.x, p.y],
+                });
+            }
+        }
+        Ok(())
+    }
+
     /// Euclidean distance from start to goal: a lower bound on every path's length.
     pub fn straight_line_distance(&self) -> f64 {
         nalgebra::distance(&self.start, &self.goal)

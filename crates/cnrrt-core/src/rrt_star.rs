@@ -2,8 +2,7 @@
 //! the validity oracle and the sampler.
 use crate::index::NodeIndex;
 use crate::{
-    ConfigError, Point, Problem, ProblemError, SampleContext, Sampler, SeededRng, Solution,
-    StopReason, Validity,
+    ConfigError, Point, Problem, SampleContext, Sampler, SeededRng, Solution, StopReason, Validity,
 };
 use std::time::{Duration, Instant};
 
@@ -374,15 +373,7 @@ impl RrtStar {
         let started = Instant::now();
         let cfg = &self.config;
         let (start, goal) = (problem.start, problem.goal);
-        for (which, p) in [("start", start), ("goal", goal)] {
-            if !validity.is_valid_point(&p) {
-                return Err(ProblemError::InCollision {
-                    which,
-                    point: [p.x, p.y],
-                }
-                .into());
-            }
-        }
+        problem.check_valid(validity)?;
         if start == goal {
             let mut s = Solution::from_path(vec![start, goal], 0, started.elapsed());
             s.first_solution_iteration = Some(0);

@@ -1,7 +1,5 @@
 //! The visibility graph over convex corners, and LTA*.
-use cnrrt_core::{
-    ConfigError, Point, Problem, ProblemError, Solution, StopReason, Validity, shortcut_path,
-};
+use cnrrt_core::{ConfigError, Point, Problem, Solution, StopReason, Validity, shortcut_path};
 use cnrrt_corners::{Cell, convex_corners};
 use cnrrt_grid::OccupancyGrid;
 use std::cmp::Ordering;
@@ -53,15 +51,7 @@ const START: u32 = 0;
 const GOAL: u32 = 1;
 
 fn nodes(grid: &OccupancyGrid, corners: &[Cell], problem: &Problem) -> Result<Nodes, ConfigError> {
-    for (which, p) in [("start", problem.start), ("goal", problem.goal)] {
-        if !grid.is_valid_point(&p) {
-            return Err(ProblemError::InCollision {
-                which,
-                point: [p.x, p.y],
-            }
-            .into());
-        }
-    }
+    problem.check_valid(grid)?;
     let mut points = vec![problem.start, problem.goal];
     let mut obstacle = vec![(0.0, 0.0), (0.0, 0.0)];
     for c in corners {
