@@ -1,0 +1,57 @@
+"""Writes the parity pair the Rust predictor is tested against (fixtures/models/parity/).
+
+    .venv/bin/python training/parity.py --model fixtures/models/guidance.onnx --data target/dataset
+
+input.npy   uint8 (3, 224, 224): the encoding of the first test sample, built in Python
+output.npy  float32 (2, 224, 224): onnxruntime's probabilities for it
+sample.json the sample's map (density, generator seed, margin) and start/goal, so the Rust
+            test regenerates the map, encodes it and checks the encoding matches input.npy
+"""
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from cnrrt_train.data import Dataset  # noqa: E402
+
+
+def write_parity(model: Path, data: Dataset, out: Path, reference=None):
+    import onnxruntime as ort
+
+    out.mkdir(parents=True, exist_ok=True)
+    i = int(data.indices("test")[0])
+    x = data.encode(i)[None]
+    got = ort.InferenceSession(str(model)).run(None, {"input": x})[0].astype(np.float32)
+    if reference is not None:
+        diff = float(np.abs(got - reference(x)).max())
+        assert diff <= 1e-4, f"onnxruntime differs from PyTorch by {diff}"
+    m, sx, sy, gx, gy = (int(v) for v in data.samples[i])
+    entry = data.index["map_list"][m]
+    np.save(out / "input.npy", x[0].astype(np.uint8))
+    np.save(out / "output.npy", got[0])
+    sample = {
+        "density": entry["density"],
+        "seed": entry["seed"],
+        "margin": data.index["margin"],
+        "start": [sx, sy],
+        "goal": [gx, gy],
+    }
+    (out / "sample.json").write_text(json.dumps(sample, indent=2) + "\n")
+    return sample
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--model", type=Path, default=Path("fixtures/models/guidance.onnx"))
+    ap.add_argument("--data", type=Path, default=Path("target/dataset"))
+    args = ap.parse_args()
+    sample = write_parity(args.model, Dataset(args.data), args.model.parent / "parity")
+    print(f"wrote {args.model.parent / 'parity'} for {sample}")
+
+
+if __name__ == "__main__":
+    main()
