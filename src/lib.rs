@@ -16,9 +16,20 @@ pub use cnrrt_corners as corners;
 pub use cnrrt_grid as grid;
 pub use cnrrt_lta as lta;
 
+#[cfg(feature = "neural")]
+pub use cnrrt_predict as predict;
+
+#[cfg(feature = "neural")]
+mod guided;
+pub mod models;
 pub mod picture;
 mod planners;
-pub use planners::{PlanError, PlannerKind, Query, plan};
+#[cfg(feature = "neural")]
+pub use guided::{
+    DEFAULT_CORNER_RADIUS, GuidedOptions, MaskKind, Noise, Prediction, Predictor, dilate_mask,
+    load_predictor, plan_guided, plan_with_prediction, predict as predict_regions, region_of,
+};
+pub use planners::{PlanError, PlannerKind, Query, SamplerOptions, plan, plan_with_options};
 
 /// The README's Rust examples, compiled and run as doctests so the README stays true.
 #[cfg(doctest)]

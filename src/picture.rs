@@ -295,3 +295,128 @@ fn escape(s: &str) -> String {
         .replace('<', "&lt;")
         .replace('>', "&gt;")
 }
+
+/// The picture of one plan: obstacles, margin, every convex corner, the tree and the path;
+/// for a learned planner its predicted region `mask`, and for Convex-Neural RRT* also the
+/// predicted corners and the hull they span with start and goal.
+///
+/// ```
+/// use cnrrt::{plan, picture::plan_picture, PlannerKind, Query};
+/// use cnrrt::{core::Point, grid::OccupancyGrid};
+/// let raw = OccupancyGrid::from_fn(40, 30, |r, c| (15..25).contains(&c) && r < 20).unwrap();
+/// let q = Query::new(raw, 1.0, Point::new(3.0, 3.0), Point::new(36.0, 3.0)).unwrap();
+/// let mut config = PlannerKind::RrtStar.paper_config();
+/// config.record_tree = true;
+/// let s = plan(PlannerKind::RrtStar, &q, None, &config, 1).unwrap();
+/// let svg = plan_picture(PlannerKind::RrtStar, &q, None, &s).to_svg();
+/// assert!(svg.contains("rrt-star"));
+/// ```
+pub fn plan_picture<'a>(
+    planner: crate::PlannerKind,
+    query: &'a crate::Query,
+    mask: Option<&'a Mask>,
+    solution: &'a crate::core::Solution,
+) -> Picture<'a> {
+    let corners = crate::corners::convex_corners(&query.planning);
+    let outcome = if solution.is_success() {
+        format!("length {:.1}", solution.length)
+    } else {
+        "no path".to_string()
+    };
+    let mut picture = Picture::new(&query.raw, &query.planning)
+        .corners(corners.iter().map(|c| c.point()).collect())
+        .tree(&solution.tree)
+        .path(&solution.path)
+        .endpoints(query.problem.start, query.problem.goal)
+        .title(format!("{planner}: {outcome}"));
+    if let Some(m) = mask {
+        picture = picture.mask(m);
+        if planner == crate::PlannerKind::ConvexNeuralRrtStar {
+            let parts = crate::corners::partition_corners(
+                &corners,
+                |c| m.get(c.row, c.col) == Some(true),
+                &query.problem,
+            );
+            picture = picture
+                .predicted(parts.predicted)
+                .hull(parts.hull.vertices().to_vec());
+        }
+    }
+    picture
+}
+
+/// Why an SVG could not be rendered to PNG.
+#[cfg(feature = "png")]
+#[derive(Debug, thiserror::Error)]
+#[error("cannot render the picture to PNG: {0}")]
+pub struct PngError(String);
+
+/// Renders an SVG (such as [`Picture::to_svg`]'s) to PNG bytes at its own size.
+///
+/// Text needs a system font (Debian: `fonts-dejavu-core`); without one the PNG lacks the
+/// title and legend words, the SVG never does.
+///
+/// ```
+/// use cnrrt::picture::{Picture, svg_to_png};
+/// use cnrrt::grid::OccupancyGrid;
+/// let raw = OccupancyGrid::from_ascii("....\n.##.\n....").unwrap();
+/// let png = svg_to_png(&Picture::new(&raw, &raw).to_svg()).unwrap();
+/// assert_eq!(&png[1..4], b"PNG");
+/// ```
+#[cfg(feature = "png")]
+pub fn svg_to_png(svg: &str) -> Result<Vec<u8>, PngError> {
+    use resvg::{tiny_skia, usvg};
+    use std::sync::{Arc, OnceLock};
+    static FONTS: OnceLock<Arc<usvg::fontdb::Database>> = OnceLock::new();
+    let fonts = FONTS.get_or_init(|| {
+        let mut db = usvg::fontdb::Database::new();
+        db.load_system_fonts();
+        // usvg maps `sans-serif` to Arial, which Linux machines rarely have: use a family
+        // that is installed.
+        let installed: Vec<String> = db
+            .faces()
+            .flat_map(|f| f.families.iter().map(|(name, _)| name.clone()))
+            .collect();
+        let preferred = ["DejaVu Sans", "Liberation Sans", "Noto Sans", "FreeSans"];
+        if let Some(family) = preferred
+            .iter()
+            .map(|p| p.to_string())
+            .find(|p| installed.contains(p))
+            .or_else(|| installed.first().cloned())
+        {
+            db.set_sans_serif_family(family);
+        }
+        Arc::new(db)
+    });
+    let options = usvg::Options {
+        fontdb: fonts.clone(),
+        ..usvg::Options::default()
+    };
+    let tree = usvg::Tree::from_str(svg, &options).map_err(|e| PngError(e.to_string()))?;
+    let size = tree.size().to_int_size();
+    let mut pixmap = tiny_skia::Pixmap::new(size.width(), size.height())
+        .ok_or_else(|| PngError(format!("empty size {}x{}", size.width(), size.height())))?;
+    pixmap.fill(tiny_skia::Color::WHITE);
+    resvg::render(&tree, tiny_skia::Transform::default(), &mut pixmap.as_mut());
+    pixmap.encode_png().map_err(|e| PngError(e.to_string()))
+}
+
+/// Writes `svg` to `path`: as PNG when the extension is `.png` (with the `png` feature),
+/// as SVG otherwise.
+pub fn write_picture(path: &std::path::Path, svg: &str) -> std::io::Result<()> {
+    let is_png = path
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("png"));
+    if is_png {
+        #[cfg(feature = "png")]
+        {
+            let png = svg_to_png(svg).map_err(std::io::Error::other)?;
+            return std::fs::write(path, png);
+        }
+        #[cfg(not(feature = "png"))]
+        return Err(std::io::Error::other(
+            "PNG output needs the `png` feature; write an .svg file instead",
+        ));
+    }
+    std::fs::write(path, svg)
+}

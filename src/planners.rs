@@ -2,9 +2,9 @@
 //! learned planners, a predicted region), get the common [`Solution`].
 use crate::core::{
     ConfigError, ConvexHybrid, CornerSets, Informed, Neural, NeuralInformed, Point, Problem,
-    ProblemError, RrtStar, RrtStarConfig, Solution, Uniform,
+    ProblemError, Rescue, RrtStar, RrtStarConfig, Solution, Uniform,
 };
-use crate::corners::{convex_corners, partition_corners};
+use crate::corners::{CornerPartition, convex_corners, partition_corners};
 use crate::grid::{GridError, Mask, OccupancyGrid};
 use std::fmt;
 use std::str::FromStr;
@@ -88,7 +88,7 @@ impl FromStr for PlannerKind {
 
 /// Why a query could not be planned (an unreachable goal is not an error: it is a
 /// [`Solution`] without a path).
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[derive(Debug, Clone, thiserror::Error)]
 #[non_exhaustive]
 pub enum PlanError {
     /// No planner has this name.
@@ -122,9 +122,29 @@ pub enum PlanError {
         /// Map rows.
         height: usize,
     },
-    /// The planner is not built into this binary yet.
-    #[error("{0} is not available in this build")]
+    /// The planner is not built into this binary.
+    #[error(
+        "{0} is not available in this build; rebuild with the `neural` feature (on by default)"
+    )]
     Unavailable(PlannerKind),
+    /// No guidance model at any of the places looked.
+    #[error("no guidance model found; looked at {}; pass a model path (--model FILE) or set CNRRT_MODEL", .0.iter().map(|p| p.display().to_string()).collect::<Vec<_>>().join(", "))]
+    ModelNotFound(Vec<std::path::PathBuf>),
+    /// The model could not be loaded or run.
+    #[cfg(feature = "neural")]
+    #[error(transparent)]
+    Predict(std::sync::Arc<cnrrt_predict::PredictError>),
+    /// A noise setting is out of range.
+    #[cfg(feature = "neural")]
+    #[error(transparent)]
+    Noise(#[from] cnrrt_predict::noise::NoiseError),
+}
+
+#[cfg(feature = "neural")]
+impl From<cnrrt_predict::PredictError> for PlanError {
+    fn from(e: cnrrt_predict::PredictError) -> Self {
+        PlanError::Predict(std::sync::Arc::new(e))
+    }
 }
 
 /// A planning query on a grid: the raw map, its planning grid (inflated by the margin) and
@@ -193,6 +213,87 @@ pub fn plan(
     config: &RrtStarConfig,
     seed: u64,
 ) -> Result<Solution, PlanError> {
+    plan_inner(
+        kind,
+        query,
+        prediction,
+        &SamplerOptions::default(),
+        config,
+        seed,
+        &|parts| Ok(parts),
+    )
+}
+
+/// The sampling probabilities of the learned planners (paper §4.1 and §4.3).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SamplerOptions {
+    /// Neural and Neural Informed RRT*: probability of sampling the predicted region (0.5).
+    pub neural_alpha: f64,
+    /// Convex-Neural RRT*: probability of sampling a corner outside the hull (0.2).
+    pub alpha_explore: f64,
+    /// Convex-Neural RRT*: inside the hull, probability of a predicted corner (0.5).
+    pub alpha_pred: f64,
+    /// Convex-Neural RRT*: iterations without a path after which uniform samples are mixed
+    /// in ([`cnrrt_core::Rescue`]); `None` samples corners only, as the paper.
+    pub rescue_after: Option<usize>,
+    /// Convex-Neural RRT*: share of uniform samples once the rescue is on.
+    pub rescue_share: f64,
+}
+
+impl Default for SamplerOptions {
+    /// The paper's values.
+    fn default() -> Self {
+        Self {
+            neural_alpha: 0.5,
+            alpha_explore: 0.2,
+            alpha_pred: 0.5,
+            rescue_after: None,
+            rescue_share: 0.5,
+        }
+    }
+}
+
+/// [`plan`] with other sampling probabilities (the sensitivity study of paper §4.3). A
+/// probability outside `[0, 1]` is a [`PlanError::Config`].
+///
+/// ```
+/// use cnrrt::{plan_with_options, PlannerKind, Query, SamplerOptions};
+/// use cnrrt::{core::Point, grid::{Mask, OccupancyGrid}};
+/// let raw = OccupancyGrid::from_fn(60, 40, |r, c| (25..35).contains(&c) && r < 30).unwrap();
+/// let q = Query::new(raw, 1.0, Point::new(5.0, 5.0), Point::new(55.0, 5.0)).unwrap();
+/// let mask = Mask::from_fn(60, 40, |r, c| r >= 30 && (20..40).contains(&c)).unwrap();
+/// let kind = PlannerKind::ConvexNeuralRrtStar;
+/// let options = SamplerOptions { alpha_explore: 0.1, alpha_pred: 0.9, ..SamplerOptions::default() };
+/// assert!(plan_with_options(kind, &q, Some(&mask), &options, &kind.paper_config(), 2).unwrap().is_success());
+/// let bad = SamplerOptions { alpha_pred: 1.5, ..options };
+/// assert!(plan_with_options(kind, &q, Some(&mask), &bad, &kind.paper_config(), 2).is_err());
+/// ```
+pub fn plan_with_options(
+    kind: PlannerKind,
+    query: &Query,
+    prediction: Option<&Mask>,
+    options: &SamplerOptions,
+    config: &RrtStarConfig,
+    seed: u64,
+) -> Result<Solution, PlanError> {
+    plan_inner(kind, query, prediction, options, config, seed, &|parts| {
+        Ok(parts)
+    })
+}
+
+/// Turns the partition made from the predicted mask into the one the sampler uses (the
+/// identity, or the noise of the robustness experiment).
+pub(crate) type Perturb<'a> = dyn Fn(CornerPartition) -> Result<CornerPartition, PlanError> + 'a;
+
+pub(crate) fn plan_inner(
+    kind: PlannerKind,
+    query: &Query,
+    prediction: Option<&Mask>,
+    options: &SamplerOptions,
+    config: &RrtStarConfig,
+    seed: u64,
+    perturb: &Perturb<'_>,
+) -> Result<Solution, PlanError> {
     let started = Instant::now();
     let planner = RrtStar::new(config.clone())?;
     let grid = &query.planning;
@@ -216,15 +317,17 @@ pub fn plan(
         PlannerKind::RrtStar => planner.plan(&query.problem, grid, &Uniform, seed)?,
         PlannerKind::InformedRrtStar => planner.plan(&query.problem, grid, &Informed, seed)?,
         PlannerKind::NeuralRrtStar => {
-            let sampler = Neural::paper(predicted_points(
-                prediction.ok_or(PlanError::MissingPrediction(kind))?,
-            )?);
+            let sampler = Neural::new(
+                predicted_points(prediction.ok_or(PlanError::MissingPrediction(kind))?)?,
+                options.neural_alpha,
+            )?;
             planner.plan(&query.problem, grid, &sampler, seed)?
         }
         PlannerKind::NeuralInformedRrtStar => {
-            let sampler = NeuralInformed::paper(predicted_points(
-                prediction.ok_or(PlanError::MissingPrediction(kind))?,
-            )?);
+            let sampler = NeuralInformed::new(
+                predicted_points(prediction.ok_or(PlanError::MissingPrediction(kind))?)?,
+                options.neural_alpha,
+            )?;
             planner.plan(&query.problem, grid, &sampler, seed)?
         }
         PlannerKind::ConvexNeuralRrtStar => {
@@ -236,8 +339,18 @@ pub fn plan(
                 |c| mask.get(c.row, c.col) == Some(true),
                 &query.problem,
             );
-            let sampler = ConvexHybrid::paper(CornerSets::from(parts));
-            planner.plan(&query.problem, grid, &sampler, seed)?
+            let sampler = ConvexHybrid::new(
+                CornerSets::from(perturb(parts)?),
+                options.alpha_explore,
+                options.alpha_pred,
+            )?;
+            match options.rescue_after {
+                Some(after) => {
+                    let rescued = Rescue::new(sampler, Uniform, after, options.rescue_share)?;
+                    planner.plan(&query.problem, grid, &rescued, seed)?
+                }
+                None => planner.plan(&query.problem, grid, &sampler, seed)?,
+            }
         }
         PlannerKind::LtaStar => cnrrt_lta::lta_star(grid, &query.problem)?.solution,
     };

@@ -123,9 +123,13 @@ enum Command {
         #[arg(long, default_value_t = 0, allow_negative_numbers = true)]
         seed: u64,
         /// Predicted region for the learned planners: a PNG/PGM the size of the map, light
-        /// pixels (>= 128) predicted.
+        /// pixels (>= 128) predicted. Without it they run the shipped model.
         #[arg(long)]
         mask: Option<PathBuf>,
+        /// Guidance model (ONNX) for the learned planners; default: the lookup of
+        /// docs/decisions.md ($CNRRT_MODEL, then fixtures/models/guidance.onnx).
+        #[arg(long)]
+        model: Option<PathBuf>,
         /// Iterations N_iter (paper: 1000).
         #[arg(long, allow_negative_numbers = true)]
         iterations: Option<usize>,
@@ -138,7 +142,8 @@ enum Command {
         /// Shortcut the path after planning (off in the paper).
         #[arg(long)]
         shortcut: bool,
-        /// Also draw the plan (obstacles, margin, corners, prediction, hull, tree, path) as SVG.
+        /// Also draw the plan (obstacles, margin, corners, prediction, hull, tree, path):
+        /// SVG, or PNG when the file name ends in .png.
         #[arg(long)]
         svg: Option<PathBuf>,
         /// Print one JSON object.
@@ -177,6 +182,36 @@ impl<E: std::fmt::Display> From<E> for Failure {
     }
 }
 
+/// Plans with a given mask, or (for the learned planners without one) with the shipped model;
+/// returns the solution and the mask the planner followed (for the picture).
+fn plan_query(
+    planner: PlannerKind,
+    query: &Query,
+    mask: Option<PathBuf>,
+    model: Option<&Path>,
+    config: &cnrrt::core::RrtStarConfig,
+    seed: u64,
+) -> Result<(cnrrt::core::Solution, Option<Mask>), Failure> {
+    let mask = mask.map(Mask::load).transpose()?;
+    if mask.is_some() || !planner.needs_prediction() {
+        return Ok((plan(planner, query, mask.as_ref(), config, seed)?, mask));
+    }
+    #[cfg(feature = "neural")]
+    {
+        let predictor = cnrrt::load_predictor(model)?;
+        let prediction = cnrrt::predict_regions(&predictor, query)?;
+        let options = cnrrt::GuidedOptions::default();
+        let s = cnrrt::plan_with_prediction(planner, query, &prediction, &options, config, seed)?;
+        let region = cnrrt::region_of(planner).map(|k| prediction.mask(k, options.threshold));
+        Ok((s, region))
+    }
+    #[cfg(not(feature = "neural"))]
+    {
+        let _ = model;
+        Err(cnrrt::PlanError::Unavailable(planner).into())
+    }
+}
+
 /// Draws a plan as SVG: corners always, the prediction and (for Convex-Neural RRT*) its
 /// corners and hull when a mask was given.
 fn write_picture(
@@ -186,34 +221,8 @@ fn write_picture(
     mask: Option<&Mask>,
     s: &cnrrt::core::Solution,
 ) -> Result<(), Failure> {
-    let corners = cnrrt_corners::convex_corners(&query.planning);
-    let mut picture = cnrrt::picture::Picture::new(&query.raw, &query.planning)
-        .corners(corners.iter().map(|c| c.point()).collect())
-        .tree(&s.tree)
-        .path(&s.path)
-        .endpoints(query.problem.start, query.problem.goal)
-        .title(format!(
-            "{planner}: {}",
-            if s.is_success() {
-                format!("length {:.1}", s.length)
-            } else {
-                "no path".to_string()
-            }
-        ));
-    if let Some(m) = mask {
-        picture = picture.mask(m);
-        if planner == PlannerKind::ConvexNeuralRrtStar {
-            let parts = cnrrt_corners::partition_corners(
-                &corners,
-                |c| m.get(c.row, c.col) == Some(true),
-                &query.problem,
-            );
-            picture = picture
-                .predicted(parts.predicted)
-                .hull(parts.hull.vertices().to_vec());
-        }
-    }
-    std::fs::write(file, picture.to_svg())
+    let picture = cnrrt::picture::plan_picture(planner, query, mask, s);
+    cnrrt::picture::write_picture(file, &picture.to_svg())
         .map_err(|e| Failure(format!("{}: cannot write: {e}", file.display())))
 }
 
@@ -362,6 +371,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
             margin,
             seed,
             mask,
+            model,
             iterations,
             step,
             radius,
@@ -376,14 +386,13 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 Point::new(start[0], start[1]),
                 Point::new(goal[0], goal[1]),
             )?;
-            let mask = mask.map(Mask::load).transpose()?;
             let mut config = planner.paper_config();
             config.max_iterations = iterations.unwrap_or(config.max_iterations);
             config.step = step.unwrap_or(config.step);
             config.radius = radius.unwrap_or(config.radius);
             config.shortcut = shortcut;
             config.record_tree = svg.is_some();
-            let s = plan(planner, &query, mask.as_ref(), &config, seed)?;
+            let (s, mask) = plan_query(planner, &query, mask, model.as_deref(), &config, seed)?;
             if let Some(file) = &svg {
                 write_picture(file, planner, &query, mask.as_ref(), &s)?;
             }
@@ -403,6 +412,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
                     "smoothness": finite(s.smoothness),
                     "time_s": s.elapsed.as_secs_f64(),
                     "iterations": s.iterations,
+                    "inference_s": s.inference.map(|d| d.as_secs_f64()),
                 });
                 outln!("{out}");
             } else {
@@ -417,6 +427,9 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 }
                 outln!("iterations: {}", s.iterations);
                 outln!("time: {:.6} s", s.elapsed.as_secs_f64());
+                if let Some(d) = s.inference {
+                    outln!("inference: {:.6} s", d.as_secs_f64());
+                }
             }
             Ok(())
         }

@@ -314,6 +314,7 @@ fn plan_prints_the_spec_json_and_is_reproducible() {
         "smoothness",
         "time_s",
         "iterations",
+        "inference_s",
     ];
     expected.sort();
     let mut keys_sorted = keys.clone();
@@ -438,7 +439,16 @@ fn plan_failures_and_bad_arguments() {
         "--margin",
         "0",
     ]);
-    assert_one_line_error(&out, "predicted region");
+    // Without tract there is no model to fall back on: a learned planner needs --mask.
+    if cfg!(feature = "neural") {
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+    } else {
+        assert_one_line_error(&out, "not available");
+    }
 }
 
 #[test]
@@ -630,4 +640,105 @@ fn a_closed_pipe_ends_quietly() {
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(!stderr.contains("panicked"), "{stderr}");
     assert!(out.status.success(), "{stderr}");
+}
+
+#[cfg(all(feature = "neural", feature = "png"))]
+#[test]
+fn learned_planners_run_the_shipped_model_without_a_mask() {
+    let map = fixture("hard/map1.png");
+    let dir = scratch("neural");
+    let picture = dir.join("plan.png");
+    for planner in [
+        "neural-rrt-star",
+        "neural-informed-rrt-star",
+        "convex-neural-rrt-star",
+    ] {
+        let mut args = vec![
+            "plan",
+            "--map",
+            &map,
+            "--start",
+            "82,26",
+            "--goal",
+            "206,116",
+            "--planner",
+            planner,
+            "--seed",
+            "1",
+            "--json",
+        ];
+        let pic = picture.to_string_lossy().into_owned();
+        if planner == "convex-neural-rrt-star" {
+            args.extend(["--svg", pic.as_str()]);
+        }
+        let out = cnrrt(&args);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        assert_eq!(v["planner"], planner);
+        let inference = v["inference_s"].as_f64().expect("inference_s is a number");
+        let time = v["time_s"].as_f64().unwrap();
+        assert!(
+            inference > 0.0 && inference <= time,
+            "inference {inference} time {time}"
+        );
+        if v["success"] == true {
+            let path = json_path(&v["path"]);
+            let raw = cnrrt_grid::io::load_map(&map).unwrap();
+            let grid = raw.inflate(2.0).unwrap();
+            assert!(cnrrt_grid::reference::is_valid_path_brute_force(
+                &grid, &path
+            ));
+        }
+    }
+    let png = std::fs::read(&picture).unwrap();
+    assert_eq!(&png[1..4], b"PNG");
+    // Classical planners report no inference.
+    let out = cnrrt(&[
+        "plan",
+        "--map",
+        &map,
+        "--start",
+        "82,26",
+        "--goal",
+        "206,116",
+        "--planner",
+        "rrt-star",
+        "--json",
+    ]);
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert!(v["inference_s"].is_null());
+}
+
+#[cfg(feature = "neural")]
+#[test]
+fn a_bad_model_is_one_line_naming_it() {
+    let map = fixture("hard/map1.png");
+    let dir = scratch("badmodel");
+    let garbage = dir.join("garbage.onnx");
+    std::fs::write(&garbage, b"not a model").unwrap();
+    let base = [
+        "plan",
+        "--map",
+        map.as_str(),
+        "--start",
+        "82,26",
+        "--goal",
+        "206,116",
+        "--planner",
+        "convex-neural-rrt-star",
+        "--model",
+    ];
+    let missing = dir.join("missing.onnx");
+    let mut args = base.to_vec();
+    let m = missing.to_string_lossy().into_owned();
+    args.push(&m);
+    assert_one_line_error(&cnrrt(&args), "missing.onnx");
+    let mut args = base.to_vec();
+    let g = garbage.to_string_lossy().into_owned();
+    args.push(&g);
+    assert_one_line_error(&cnrrt(&args), "garbage.onnx");
 }

@@ -27,6 +27,14 @@ pub enum ConfigError {
         /// The parameter.
         name: &'static str,
     },
+    /// A length that may be zero (a radius, a margin) but must be finite and not negative.
+    #[error("{name} = {value} is invalid; expected a finite number >= 0")]
+    NonNegative {
+        /// The parameter.
+        name: &'static str,
+        /// Its value.
+        value: f64,
+    },
     /// The early-stopping tolerance is negative or not finite.
     #[error("early-stop epsilon = {0} is invalid; expected a finite number >= 0")]
     Epsilon(f64),

@@ -32,7 +32,7 @@ pub use rng::SeededRng;
 pub use rrt_star::{Control, EarlyStop, Progress, RrtStar, RrtStarConfig, shortcut_path};
 pub use sampler::{
     ConvexHybrid, CornerSets, Ellipse, Informed, MAX_TRIES, Mixture, Neural, NeuralInformed,
-    PointSet, SampleContext, Sampler, Uniform,
+    PointSet, Rescue, SampleContext, Sampler, Uniform,
 };
 pub use solution::{Solution, StopReason};
 pub use validity::Validity;

@@ -305,6 +305,50 @@ impl<A: Sampler, B: Sampler> Sampler for Mixture<A, B> {
     }
 }
 
+/// `primary` until it has run `after` iterations without a path; from then on, until the first
+/// path, a draw comes from `fallback` with probability `share`. After a path exists only
+/// `primary` samples.
+///
+/// This rescues samplers that draw from a fixed point set (Convex-Neural RRT*'s corners):
+/// when the set misses a passage, or the goal hides behind an obstacle tip that no corner in
+/// the set sees, the tree can stall for the whole budget; a share of uniform samples restores
+/// RRT*'s exploration only in that case (docs/decisions.md).
+///
+/// ```
+/// use cnrrt_core::{PointSet, Point, Rescue, Uniform};
+/// let s = Rescue::new(PointSet::new(vec![Point::new(1.0, 1.0)]), Uniform, 200, 0.5).unwrap();
+/// assert!(Rescue::new(Uniform, Uniform, 0, 1.5).is_err());
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct Rescue<A, B> {
+    primary: A,
+    fallback: B,
+    after: usize,
+    share: f64,
+}
+
+impl<A: Sampler, B: Sampler> Rescue<A, B> {
+    /// `share` must be a probability.
+    pub fn new(primary: A, fallback: B, after: usize, share: f64) -> Result<Self, ConfigError> {
+        Ok(Self {
+            primary,
+            fallback,
+            after,
+            share: check_probability("rescue share", share)?,
+        })
+    }
+}
+
+impl<A: Sampler, B: Sampler> Sampler for Rescue<A, B> {
+    fn sample(&self, ctx: &SampleContext<'_>, rng: &mut SeededRng) -> Point {
+        if ctx.best_cost.is_none() && ctx.iteration >= self.after && rng.chance(self.share) {
+            self.fallback.sample(ctx, rng)
+        } else {
+            self.primary.sample(ctx, rng)
+        }
+    }
+}
+
 /// Neural RRT* (Wang et al. 2020): with probability `α` a point of the predicted region,
 /// otherwise [`Uniform`]. An empty prediction makes it uniform.
 ///

@@ -47,8 +47,12 @@ pub struct Solution {
     pub smoothness: f64,
     /// Iterations run (for search-based planners: nodes expanded).
     pub iterations: usize,
-    /// Wall-clock time of the query.
+    /// Wall-clock time of the query (for the learned planners, model inference included).
     pub elapsed: Duration,
+    /// The part of `elapsed` spent predicting the guidance regions, for planners that ran a
+    /// model; `None` otherwise.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub inference: Option<Duration>,
     /// The iteration at which the first solution appeared, if any.
     pub first_solution_iteration: Option<usize>,
     /// Best cost after each iteration (`f64::INFINITY` before the first solution). Empty for
@@ -77,6 +81,7 @@ impl Solution {
             path,
             iterations,
             elapsed,
+            inference: None,
             first_solution_iteration: None,
             cost_trace: Vec::new(),
             stop_reason: StopReason::MaxIterations,
@@ -93,6 +98,7 @@ impl Solution {
             smoothness: f64::INFINITY,
             iterations,
             elapsed,
+            inference: None,
             first_solution_iteration: None,
             cost_trace: Vec::new(),
             stop_reason: StopReason::MaxIterations,

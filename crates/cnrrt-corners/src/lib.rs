@@ -19,4 +19,4 @@ pub mod generate;
 mod partition;
 
 pub use detect::{Cell, convex_corners, convex_corners_into, is_convex_corner};
-pub use partition::{ConvexHull, CornerPartition, partition_corners};
+pub use partition::{ConvexHull, CornerPartition, partition_corners, partition_points};

@@ -222,6 +222,27 @@ pub fn partition_corners(
             rest.push(cell.point());
         }
     }
+    partition_points(predicted, rest, problem)
+}
+
+/// The partition for an already chosen predicted set: `H_c = hull(predicted ∪ {start, goal})`
+/// splits `rest` into `C_ri` and `C_ro`. [`partition_corners`] calls it; so does the
+/// robustness experiment after it perturbs the predicted corners (paper §4.5).
+///
+/// ```
+/// use cnrrt_core::{Bounds, Point, Problem};
+/// use cnrrt_corners::partition_points;
+/// let bounds = Bounds::new(Point::new(-0.5, -0.5), Point::new(9.5, 9.5)).unwrap();
+/// let problem = Problem::new(Point::new(0.0, 0.0), Point::new(9.0, 0.0), bounds).unwrap();
+/// let parts = partition_points(vec![Point::new(4.0, 6.0)], vec![Point::new(4.0, 2.0), Point::new(4.0, 8.0)], &problem);
+/// assert_eq!(parts.inside, vec![Point::new(4.0, 2.0)]);
+/// assert_eq!(parts.outside, vec![Point::new(4.0, 8.0)]);
+/// ```
+pub fn partition_points(
+    predicted: Vec<Point>,
+    rest: Vec<Point>,
+    problem: &Problem,
+) -> CornerPartition {
     let mut spanning = predicted.clone();
     spanning.push(problem.start);
     spanning.push(problem.goal);

@@ -232,7 +232,7 @@ fn write_file(
 }
 
 /// Writes `data` into `dir` (created if needed): `maps.npy`, `samples.npy`, `waypoints.npy`,
-/// `paths.npy`, `encoding_check.npy` and `index.json` (described in `docs/dataset.md`).
+/// `paths.npy`, `waypoint_cells.npy`, `encoding_check.npy` and `index.json` (described in `docs/dataset.md`).
 pub fn write(data: &Dataset, dir: &Path) -> Result<(), DatasetError> {
     std::fs::create_dir_all(dir).map_err(|source| DatasetError::Io {
         path: dir.display().to_string(),
@@ -280,6 +280,20 @@ pub fn write(data: &Dataset, dir: &Path) -> Result<(), DatasetError> {
     write_file(&dir.join("paths.npy"), |b| {
         npy::write(b, &[data.samples.len(), h, packed], &pm)
     })?;
+    // One row per LTA* waypoint, so recall of the true waypoints can be measured exactly.
+    let corner_rows: Vec<i32> = data
+        .samples
+        .iter()
+        .enumerate()
+        .flat_map(|(i, s)| {
+            s.waypoints
+                .iter()
+                .flat_map(move |p| [i as i32, p.x as i32, p.y as i32])
+        })
+        .collect();
+    write_file(&dir.join("waypoint_cells.npy"), |b| {
+        npy::write(b, &[corner_rows.len() / 3, 3], &corner_rows)
+    })?;
     let check: Vec<f32> = data
         .samples
         .iter()
@@ -311,6 +325,7 @@ pub fn write(data: &Dataset, dir: &Path) -> Result<(), DatasetError> {
             "samples": "samples.npy int32 (samples, 5): map, start x, start y, goal x, goal y",
             "waypoints": "waypoints.npy uint8 (samples, H, ceil(W/8)): packbits of the waypoint mask (radius 6)",
             "paths": "paths.npy uint8 (samples, H, ceil(W/8)): packbits of the path mask (radius 3)",
+            "waypoint_cells": "waypoint_cells.npy int32 (waypoints, 3): sample, x, y of every LTA* intermediate waypoint",
             "encoding_check": "encoding_check.npy float32 (2, 3, H, W): the Rust encoding of samples 0 and 1",
         }),
         splits: serde_json::json!({

@@ -1,0 +1,44 @@
+//! # cnrrt-predict
+//!
+//! The learned guidance at run time: loads the shipped ONNX U-Net once with
+//! [tract](https://github.com/sonos/tract), runs it on a planning grid with a start and a goal,
+//! and returns the two predicted regions as probabilities:
+//!
+//! - [`MaskKind::Waypoint`]: where the optimal path bends (Convex-Neural RRT*; paper §3.6);
+//! - [`MaskKind::Path`]: where the optimal path runs (Neural RRT*, Neural Informed RRT*).
+//!
+//! Thresholding a region gives a [`Mask`](cnrrt_grid::Mask); the predicted convex corners are
+//! the corners inside the waypoint mask (paper Fig. 4). [`noise`] perturbs them for the
+//! robustness experiment (paper §4.5).
+//!
+//! The model contract: one float32 input `1×3×224×224` in the encoding of
+//! [`cnrrt_dataset::encode_input`], one float32 output `1×2×224×224` of probabilities. Maps of
+//! another size are fitted to the model by [`ModelFrame`] (padding or downscaling, see there).
+//!
+//! ```no_run
+//! use cnrrt_core::Point;
+//! use cnrrt_grid::OccupancyGrid;
+//! use cnrrt_predict::{MaskKind, Predictor};
+//! let predictor = Predictor::load("fixtures/models/guidance.onnx")?;
+//! let grid = OccupancyGrid::new(224, 224)?;
+//! let p = predictor.predict(&grid, &Point::new(10.0, 10.0), &Point::new(200.0, 200.0))?;
+//! let mask = p.mask(MaskKind::Waypoint, 0.5);
+//! println!("{} cells predicted", mask.count());
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+#![forbid(unsafe_code)]
+#![deny(missing_docs)]
+
+mod frame;
+pub mod noise;
+mod predictor;
+
+pub use frame::ModelFrame;
+pub use predictor::{MaskKind, PredictError, Prediction, Predictor};
+
+/// The side of the square input and output the shipped model works at.
+pub const MODEL_SIDE: usize = 224;
+/// Input channels (free, occupied, start/goal).
+pub const INPUT_CHANNELS: usize = cnrrt_dataset::CHANNELS;
+/// Output channels: 0 = waypoint regions, 1 = path regions.
+pub const OUTPUT_CHANNELS: usize = 2;

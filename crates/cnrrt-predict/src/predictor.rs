@@ -1,0 +1,384 @@
+//! Loading the ONNX model with tract and running it.
+use crate::frame::ModelFrame;
+use crate::{INPUT_CHANNELS, MODEL_SIDE, OUTPUT_CHANNELS};
+use cnrrt_core::Point;
+use cnrrt_grid::{Mask, OccupancyGrid};
+use std::path::Path;
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+use tract_onnx::prelude::*;
+use tract_onnx::tract_hir::infer::Factoid;
+
+/// Why a model could not be loaded or run. Every variant names the model.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum PredictError {
+    /// The file could not be read (missing, a directory, no permission).
+    #[error(
+        "cannot read model {name}: {source}; expected an ONNX file such as fixtures/models/guidance.onnx"
+    )]
+    Io {
+        /// The model's path.
+        name: String,
+        /// What the OS said.
+        #[source]
+        source: std::io::Error,
+    },
+    /// The bytes are not an ONNX model tract can load.
+    #[error(
+        "model {name} is not a loadable ONNX model ({reason}); expected an ONNX file exported by training/train.py"
+    )]
+    NotOnnx {
+        /// The model's path or name.
+        name: String,
+        /// tract's diagnosis.
+        reason: String,
+    },
+    /// The model's input is not one `1×3×224×224` float tensor.
+    #[error("model {name} takes {found}; expected one float32 input of shape 1x3x224x224")]
+    InputShape {
+        /// The model's path or name.
+        name: String,
+        /// What the model declares.
+        found: String,
+    },
+    /// The model's input has the wrong number of channels.
+    #[error("model {name} takes {found} input channels; expected 3 (free, occupied, start/goal)")]
+    InputChannels {
+        /// The model's path or name.
+        name: String,
+        /// Declared channels.
+        found: usize,
+    },
+    /// The model's output is not one `1×2×224×224` float tensor.
+    #[error("model {name} produces {found}; expected one float32 output of shape 1x2x224x224")]
+    OutputShape {
+        /// The model's path or name.
+        name: String,
+        /// What the model produces.
+        found: String,
+    },
+    /// The model's output has the wrong number of channels.
+    #[error(
+        "model {name} produces {found} output channels; expected 2 (waypoint regions, path regions)"
+    )]
+    OutputChannels {
+        /// The model's path or name.
+        name: String,
+        /// Produced channels.
+        found: usize,
+    },
+    /// The map is empty or a point is not finite.
+    #[error("cannot predict for {0}; expected a non-empty map and finite start and goal")]
+    Query(String),
+    /// tract failed while running the model.
+    #[error("model {name} failed to run: {reason}")]
+    Inference {
+        /// The model's path or name.
+        name: String,
+        /// tract's diagnosis.
+        reason: String,
+    },
+}
+
+/// Which predicted region.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum MaskKind {
+    /// Where the optimal path bends: output channel 0 (Convex-Neural RRT*).
+    Waypoint,
+    /// Where the optimal path runs: output channel 1 (Neural RRT*, Neural Informed RRT*).
+    Path,
+}
+
+impl MaskKind {
+    fn channel(self) -> usize {
+        match self {
+            MaskKind::Waypoint => 0,
+            MaskKind::Path => 1,
+        }
+    }
+}
+
+/// The two predicted regions of one query, as probabilities at the map's size.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Prediction {
+    width: usize,
+    height: usize,
+    channels: [Vec<f32>; OUTPUT_CHANNELS],
+    /// Time spent encoding, running the model and mapping the result back.
+    pub elapsed: Duration,
+}
+
+impl Prediction {
+    /// Builds a prediction from probabilities (row-major, `width × height` each), e.g. to
+    /// test a planner with a hand-made region.
+    ///
+    /// ```
+    /// use cnrrt_predict::{MaskKind, Prediction};
+    /// let p = Prediction::from_probabilities(2, 1, vec![0.9, 0.1], vec![0.2, 0.7]).unwrap();
+    /// assert_eq!(p.mask(MaskKind::Waypoint, 0.5).get(0, 0), Some(true));
+    /// assert_eq!(p.mask(MaskKind::Path, 0.5).get(0, 0), Some(false));
+    /// ```
+    pub fn from_probabilities(
+        width: usize,
+        height: usize,
+        waypoint: Vec<f32>,
+        path: Vec<f32>,
+    ) -> Option<Self> {
+        let n = width.checked_mul(height)?;
+        (waypoint.len() == n && path.len() == n).then_some(Self {
+            width,
+            height,
+            channels: [waypoint, path],
+            elapsed: Duration::ZERO,
+        })
+    }
+
+    /// Map columns.
+    pub fn width(&self) -> usize {
+        self.width
+    }
+
+    /// Map rows.
+    pub fn height(&self) -> usize {
+        self.height
+    }
+
+    /// The probabilities of one region, row-major.
+    pub fn probabilities(&self, kind: MaskKind) -> &[f32] {
+        &self.channels[kind.channel()]
+    }
+
+    /// The cells whose probability is at least `threshold` (the paper thresholds at 0.5).
+    pub fn mask(&self, kind: MaskKind, threshold: f32) -> Mask {
+        let cells = self
+            .probabilities(kind)
+            .iter()
+            .map(|&p| p >= threshold)
+            .collect();
+        Mask::from_values(self.width, self.height, cells).expect("sizes match by construction")
+    }
+}
+
+/// A loaded, optimised model; cheap to share across threads (`Send + Sync`, runs take `&self`).
+#[derive(Clone, Debug)]
+pub struct Predictor {
+    plan: Arc<TypedRunnableModel>,
+    name: String,
+    load_time: Duration,
+}
+
+impl Predictor {
+    /// Loads and optimises the ONNX model at `path`, checking the input and output shapes.
+    pub fn load(path: impl AsRef<Path>) -> Result<Self, PredictError> {
+        let path = path.as_ref();
+        let name = path.display().to_string();
+        let bytes = std::fs::read(path).map_err(|source| PredictError::Io {
+            name: name.clone(),
+            source,
+        })?;
+        Self::from_bytes(&bytes, &name)
+    }
+
+    /// Loads a model from memory; `name` appears in errors.
+    pub fn from_bytes(bytes: &[u8], name: &str) -> Result<Self, PredictError> {
+        let started = Instant::now();
+        let name = name.to_string();
+        let not_onnx = |e: TractError| PredictError::NotOnnx {
+            name: name.clone(),
+            reason: first_line(&e),
+        };
+        let model = tract_onnx::onnx()
+            .model_for_read(&mut &bytes[..])
+            .map_err(not_onnx)?;
+        check_declared_input(&model, &name)?;
+        let input = f32::fact([1, INPUT_CHANNELS, MODEL_SIDE, MODEL_SIDE]);
+        let typed = model
+            .with_input_fact(0, input.into())
+            .and_then(|m| m.into_optimized())
+            .map_err(|e| PredictError::InputShape {
+                name: name.clone(),
+                found: format!(
+                    "an input tract cannot run at 1x3x224x224 ({})",
+                    first_line(&e)
+                ),
+            })?;
+        check_output(&typed, &name)?;
+        let plan = typed.into_runnable().map_err(not_onnx)?;
+        Ok(Self {
+            plan,
+            name,
+            load_time: started.elapsed(),
+        })
+    }
+
+    /// The model's path or name.
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// How long loading and optimising took.
+    pub fn load_time(&self) -> Duration {
+        self.load_time
+    }
+
+    /// Predicts both regions for a query on `grid` (the planning grid: inflated by the
+    /// margin), fitting the map to the model by [`ModelFrame`].
+    pub fn predict(
+        &self,
+        grid: &OccupancyGrid,
+        start: &Point,
+        goal: &Point,
+    ) -> Result<Prediction, PredictError> {
+        let started = Instant::now();
+        if !(start.x.is_finite() && start.y.is_finite() && goal.x.is_finite() && goal.y.is_finite())
+        {
+            return Err(PredictError::Query(format!(
+                "start {start:?} and goal {goal:?}"
+            )));
+        }
+        let frame = ModelFrame::new(grid.width(), grid.height());
+        let model_grid = frame.grid(grid);
+        let input =
+            cnrrt_dataset::encode_input(&model_grid, &frame.to_model(start), &frame.to_model(goal));
+        let output = self.run_encoded(&input)?;
+        let side = MODEL_SIDE * MODEL_SIDE;
+        let channels = [
+            frame.to_map(&output[..side]),
+            frame.to_map(&output[side..2 * side]),
+        ];
+        Ok(Prediction {
+            width: grid.width(),
+            height: grid.height(),
+            channels,
+            elapsed: started.elapsed(),
+        })
+    }
+
+    /// Runs the model on an encoded input (`3 × 224 × 224`, channel-major, as
+    /// [`cnrrt_dataset::encode_input`] makes it); returns `2 × 224 × 224` probabilities.
+    pub fn run_encoded(&self, input: &[f32]) -> Result<Vec<f32>, PredictError> {
+        let shape = [1, INPUT_CHANNELS, MODEL_SIDE, MODEL_SIDE];
+        let failed = |e: TractError| PredictError::Inference {
+            name: self.name.clone(),
+            reason: first_line(&e),
+        };
+        let tensor = Tensor::from_shape(&shape, input).map_err(failed)?;
+        let outputs = self.plan.run(tvec!(tensor.into())).map_err(failed)?;
+        let view = outputs[0].to_plain_array_view::<f32>().map_err(failed)?;
+        Ok(view.iter().copied().collect())
+    }
+}
+
+fn first_line(e: &TractError) -> String {
+    // tract's error chains are long; the outermost cause and the root are what a user needs.
+    let root = e.root_cause().to_string();
+    let top = e.to_string();
+    if root == top {
+        top
+    } else {
+        format!("{top}: {root}")
+    }
+}
+
+/// Checks what the file declares before tract is asked to run it at 1×3×224×224, so a wrong
+/// model gets a specific error rather than a failure deep in the optimiser.
+fn check_declared_input(model: &InferenceModel, name: &str) -> Result<(), PredictError> {
+    if model.inputs.len() != 1 {
+        return Err(PredictError::InputShape {
+            name: name.to_string(),
+            found: format!("{} inputs", model.inputs.len()),
+        });
+    }
+    let fact = model.input_fact(0).map_err(|e| PredictError::NotOnnx {
+        name: name.to_string(),
+        reason: first_line(&e),
+    })?;
+    if let Some(dt) = fact.datum_type.concretize()
+        && dt != f32::datum_type()
+    {
+        {
+            return Err(PredictError::InputShape {
+                name: name.to_string(),
+                found: format!("a {dt:?} input"),
+            });
+        }
+    }
+    let dims: Vec<Option<i64>> = fact
+        .shape
+        .dims()
+        .map(|d| d.concretize().and_then(|d| d.to_i64().ok()))
+        .collect();
+    let shown = || {
+        dims.iter()
+            .map(|d| d.map_or("?".to_string(), |v| v.to_string()))
+            .collect::<Vec<_>>()
+            .join("x")
+    };
+    if fact.shape.rank().concretize().is_some() && dims.len() != 4 {
+        return Err(PredictError::InputShape {
+            name: name.to_string(),
+            found: format!("an input of shape {}", shown()),
+        });
+    }
+    if let Some(Some(c)) = dims.get(1)
+        && *c != INPUT_CHANNELS as i64
+    {
+        {
+            return Err(PredictError::InputChannels {
+                name: name.to_string(),
+                found: *c as usize,
+            });
+        }
+    }
+    let expected = [
+        1,
+        INPUT_CHANNELS as i64,
+        MODEL_SIDE as i64,
+        MODEL_SIDE as i64,
+    ];
+    for (d, e) in dims.iter().zip(expected) {
+        if let Some(v) = d
+            && *v != e
+        {
+            {
+                return Err(PredictError::InputShape {
+                    name: name.to_string(),
+                    found: format!("an input of shape {}", shown()),
+                });
+            }
+        }
+    }
+    Ok(())
+}
+
+fn check_output(model: &TypedModel, name: &str) -> Result<(), PredictError> {
+    let wrong = |found: String| PredictError::OutputShape {
+        name: name.to_string(),
+        found,
+    };
+    if model.outputs.len() != 1 {
+        return Err(wrong(format!("{} outputs", model.outputs.len())));
+    }
+    let fact = model.output_fact(0).map_err(|e| wrong(first_line(&e)))?;
+    if fact.datum_type != f32::datum_type() {
+        return Err(wrong(format!("a {:?} output", fact.datum_type)));
+    }
+    let Some(shape) = fact.shape.as_concrete() else {
+        return Err(wrong(format!(
+            "an output of symbolic shape {:?}",
+            fact.shape
+        )));
+    };
+    if shape.len() == 4 && shape[1] != OUTPUT_CHANNELS {
+        return Err(PredictError::OutputChannels {
+            name: name.to_string(),
+            found: shape[1],
+        });
+    }
+    if shape != [1, OUTPUT_CHANNELS, MODEL_SIDE, MODEL_SIDE] {
+        let dims: Vec<String> = shape.iter().map(|d| d.to_string()).collect();
+        return Err(wrong(format!("an output of shape {}", dims.join("x"))));
+    }
+    Ok(())
+}

@@ -1,0 +1,251 @@
+//! The predictor against the shipped model: parity with Python, the size policy, and a typed
+//! error for every malformed model.
+use cnrrt_core::Point;
+use cnrrt_corners::generate::{Density, GeneratorOptions, generate_map};
+use cnrrt_grid::OccupancyGrid;
+use cnrrt_predict::{MaskKind, ModelFrame, PredictError, Predictor};
+use std::path::{Path, PathBuf};
+use std::sync::OnceLock;
+
+fn repo() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+fn shipped() -> &'static Predictor {
+    static P: OnceLock<Predictor> = OnceLock::new();
+    P.get_or_init(|| Predictor::load(repo().join("fixtures/models/guidance.onnx")).unwrap())
+}
+
+/// A minimal `.npy` 1.0 reader (little-endian u1 / f4, C order) for the parity files.
+fn read_npy(path: &Path) -> (String, Vec<usize>, Vec<u8>) {
+    let bytes = std::fs::read(path).unwrap();
+    assert_eq!(&bytes[..6], b"\x93NUMPY");
+    let header_len = u16::from_le_bytes([bytes[8], bytes[9]]) as usize;
+    let header = std::str::from_utf8(&bytes[10..10 + header_len]).unwrap();
+    let descr = header.split("'descr': '").nth(1).unwrap();
+    let descr = descr[..descr.find('\'').unwrap()].to_string();
+    assert!(header.contains("'fortran_order': False"));
+    let shape = header.split("'shape': (").nth(1).unwrap();
+    let shape: Vec<usize> = shape[..shape.find(')').unwrap()]
+        .split(',')
+        .filter(|s| !s.trim().is_empty())
+        .map(|s| s.trim().parse().unwrap())
+        .collect();
+    (descr, shape, bytes[10 + header_len..].to_vec())
+}
+
+#[test]
+fn rust_output_matches_python_within_1e_4() {
+    let dir = repo().join("fixtures/models/parity");
+    let (descr, shape, input) = read_npy(&dir.join("input.npy"));
+    assert_eq!(
+        (descr.as_str(), shape.as_slice()),
+        ("|u1", &[3, 224, 224][..])
+    );
+    let (descr, shape, output) = read_npy(&dir.join("output.npy"));
+    assert_eq!(
+        (descr.as_str(), shape.as_slice()),
+        ("<f4", &[2, 224, 224][..])
+    );
+    let expected: Vec<f32> = output
+        .chunks_exact(4)
+        .map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]]))
+        .collect();
+    let x: Vec<f32> = input.iter().map(|&v| f32::from(v)).collect();
+    let got = shipped().run_encoded(&x).unwrap();
+    assert_eq!(got.len(), expected.len());
+    let worst = got
+        .iter()
+        .zip(&expected)
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0f32, f32::max);
+    assert!(worst <= 1e-4, "max |rust - python| = {worst}");
+    // Not a trivial model: both regions are predicted somewhere and absent elsewhere.
+    for ch in expected.chunks_exact(224 * 224) {
+        assert!(ch.iter().any(|&p| p >= 0.5) && ch.iter().any(|&p| p < 0.5));
+    }
+}
+
+#[test]
+fn the_python_input_is_the_rust_encoding_of_the_same_sample() {
+    let dir = repo().join("fixtures/models/parity");
+    let sample: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("sample.json")).unwrap()).unwrap();
+    let density = match sample["density"].as_str().unwrap() {
+        "sparse" => Density::Sparse,
+        "medium" => Density::Medium,
+        _ => Density::Hard,
+    };
+    let options = GeneratorOptions {
+        margin: sample["margin"].as_f64().unwrap(),
+        ..GeneratorOptions::default()
+    };
+    let map = generate_map(density, sample["seed"].as_u64().unwrap(), &options).unwrap();
+    let xy = |k: &str| {
+        Point::new(
+            sample[k][0].as_f64().unwrap(),
+            sample[k][1].as_f64().unwrap(),
+        )
+    };
+    let ours = cnrrt_dataset::encode_input(&map.planning, &xy("start"), &xy("goal"));
+    let (_, _, python) = read_npy(&dir.join("input.npy"));
+    let python: Vec<f32> = python.iter().map(|&v| f32::from(v)).collect();
+    assert_eq!(ours, python);
+}
+
+#[test]
+fn predictions_come_back_at_the_map_size() {
+    let p = shipped();
+    for (w, h) in [(224, 224), (100, 60), (300, 448), (1024, 1024)] {
+        let grid = OccupancyGrid::from_fn(w, h, |r, c| (r / 16 + c / 16) % 5 == 0).unwrap();
+        let start = Point::new(1.0, 1.0);
+        let goal = Point::new((w - 2) as f64, (h - 2) as f64);
+        let pred = p.predict(&grid, &start, &goal).unwrap();
+        assert_eq!((pred.width(), pred.height()), (w, h));
+        for kind in [MaskKind::Waypoint, MaskKind::Path] {
+            let probs = pred.probabilities(kind);
+            assert_eq!(probs.len(), w * h);
+            assert!(probs.iter().all(|v| (0.0..=1.0).contains(v)));
+            assert_eq!(pred.mask(kind, 0.5).width(), w);
+        }
+    }
+}
+
+#[test]
+fn a_small_map_is_predicted_as_if_padded_with_obstacles() {
+    // The policy says a small map is the top-left of an obstacle-filled frame: predicting the
+    // small map must equal predicting that padded 224 x 224 map, cell for cell.
+    let small = OccupancyGrid::from_fn(120, 90, |r, c| {
+        (30..60).contains(&r) && (40..50).contains(&c)
+    })
+    .unwrap();
+    let padded = OccupancyGrid::from_fn(224, 224, |r, c| {
+        r >= 90 || c >= 120 || (30..60).contains(&r) && (40..50).contains(&c)
+    })
+    .unwrap();
+    let (s, g) = (Point::new(5.0, 45.0), Point::new(110.0, 45.0));
+    let a = shipped().predict(&small, &s, &g).unwrap();
+    let b = shipped().predict(&padded, &s, &g).unwrap();
+    for kind in [MaskKind::Waypoint, MaskKind::Path] {
+        for r in 0..90 {
+            for c in 0..120 {
+                assert_eq!(
+                    a.probabilities(kind)[r * 120 + c],
+                    b.probabilities(kind)[r * 224 + c]
+                );
+            }
+        }
+    }
+    assert_eq!(ModelFrame::new(120, 90).scale(), 1.0);
+}
+
+#[test]
+fn the_predictor_is_shareable_and_deterministic_across_threads() {
+    fn assert_send_sync<T: Send + Sync>() {}
+    assert_send_sync::<Predictor>();
+    let grid = OccupancyGrid::from_fn(224, 224, |r, c| {
+        (60..160).contains(&r) && (100..120).contains(&c)
+    })
+    .unwrap();
+    let (s, g) = (Point::new(20.0, 110.0), Point::new(200.0, 110.0));
+    let reference = shipped().predict(&grid, &s, &g).unwrap();
+    std::thread::scope(|scope| {
+        let handles: Vec<_> = (0..3)
+            .map(|_| scope.spawn(|| shipped().predict(&grid, &s, &g).unwrap()))
+            .collect();
+        for h in handles {
+            let got = h.join().unwrap();
+            assert_eq!(
+                got.probabilities(MaskKind::Waypoint),
+                reference.probabilities(MaskKind::Waypoint)
+            );
+            assert_eq!(
+                got.probabilities(MaskKind::Path),
+                reference.probabilities(MaskKind::Path)
+            );
+        }
+    });
+}
+
+fn test_model(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/models")
+        .join(name)
+}
+
+#[test]
+fn a_model_with_symbolic_sizes_is_fixed_at_224() {
+    let p = Predictor::load(test_model("symbolic_input.onnx")).unwrap();
+    let out = p.run_encoded(&vec![1.0; 3 * 224 * 224]).unwrap();
+    // A 1x1 convolution with weights 0.1 over three channels of ones, then a sigmoid.
+    let expected = 1.0 / (1.0 + (-0.3f32).exp());
+    assert_eq!(out.len(), 2 * 224 * 224);
+    assert!(out.iter().all(|v| (v - expected).abs() < 1e-6));
+}
+
+#[test]
+fn every_malformed_model_is_a_typed_error_naming_the_file() {
+    let dir = std::env::temp_dir().join(format!("cnrrt-predict-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let empty = dir.join("empty.onnx");
+    std::fs::write(&empty, b"").unwrap();
+    let text = dir.join("text.onnx");
+    std::fs::write(&text, b"this is not a protobuf at all\n").unwrap();
+    let truncated = dir.join("truncated.onnx");
+    let shipped_bytes = std::fs::read(repo().join("fixtures/models/guidance.onnx")).unwrap();
+    std::fs::write(&truncated, &shipped_bytes[..shipped_bytes.len() / 2]).unwrap();
+
+    let err = |p: &Path| Predictor::load(p).unwrap_err();
+    let missing = dir.join("missing.onnx");
+    assert!(matches!(err(&missing), PredictError::Io { .. }));
+    assert!(matches!(err(&dir), PredictError::Io { .. }));
+    for bad in [&empty, &text, &truncated] {
+        let e = err(bad);
+        assert!(
+            matches!(e, PredictError::NotOnnx { .. }),
+            "{}: {e}",
+            bad.display()
+        );
+    }
+    type Check = fn(&PredictError) -> bool;
+    let cases: [(&str, Check); 4] = [
+        ("one_input_channel.onnx", |e| {
+            matches!(e, PredictError::InputChannels { found: 1, .. })
+        }),
+        ("wrong_input_size.onnx", |e| {
+            matches!(e, PredictError::InputShape { .. })
+        }),
+        ("three_output_channels.onnx", |e| {
+            matches!(e, PredictError::OutputChannels { found: 3, .. })
+        }),
+        ("half_size_output.onnx", |e| {
+            matches!(e, PredictError::OutputShape { .. })
+        }),
+    ];
+    for (name, is_expected) in cases {
+        let path = test_model(name);
+        let e = err(&path);
+        assert!(is_expected(&e), "{name}: {e:?}");
+        let message = e.to_string();
+        assert!(message.contains(name), "{message}");
+        assert!(message.contains("expected"), "{message}");
+        assert!(!message.contains('\n'), "{message}");
+    }
+    for e in [err(&missing), err(&text)] {
+        let message = e.to_string();
+        assert!(
+            message.contains("expected") && !message.contains('\n'),
+            "{message}"
+        );
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn non_finite_points_are_rejected() {
+    let grid = OccupancyGrid::new(50, 50).unwrap();
+    let e = shipped()
+        .predict(&grid, &Point::new(f64::NAN, 1.0), &Point::new(3.0, 3.0))
+        .unwrap_err();
+    assert!(matches!(e, PredictError::Query(_)));
+}

@@ -1,0 +1,126 @@
+//! What the `hard_map`, `sparse_map` and `custom_map` examples share: run the five planners
+//! of the paper on one query over ten seeds, print a table like the paper's Table 3, and draw
+//! every planner's path.
+use cnrrt::core::Solution;
+use cnrrt::picture::{plan_picture, write_picture};
+use cnrrt::{GuidedOptions, PlannerKind, Query};
+use std::error::Error;
+use std::path::Path;
+
+/// The paper's five planners in its table order.
+pub const PLANNERS: [PlannerKind; 5] = [
+    PlannerKind::RrtStar,
+    PlannerKind::NeuralRrtStar,
+    PlannerKind::NeuralInformedRrtStar,
+    PlannerKind::ConvexNeuralRrtStar,
+    PlannerKind::LtaStar,
+];
+
+fn mean_std(v: &[f64]) -> Option<(f64, f64)> {
+    if v.is_empty() {
+        return None;
+    }
+    let n = v.len() as f64;
+    let mean = v.iter().sum::<f64>() / n;
+    let var = if v.len() > 1 {
+        v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1.0)
+    } else {
+        0.0
+    };
+    Some((mean, var.sqrt()))
+}
+
+fn show(v: &[f64], digits: usize) -> String {
+    mean_std(v).map_or("–".into(), |(m, s)| {
+        format!("{m:.digits$} ± {s:.digits$}")
+    })
+}
+
+/// Runs every planner `seeds` times on `query` with the paper's parameters, prints the table
+/// and writes `<out>/<planner>.svg` and `.png` of each planner's first run.
+pub fn compare(title: &str, query: &Query, seeds: u64, out: &Path) -> Result<(), Box<dyn Error>> {
+    let predictor = cnrrt::load_predictor(None)?;
+    std::fs::create_dir_all(out)?;
+    println!(
+        "{title}: {} x {} cells, margin {}, start ({}, {}), goal ({}, {})",
+        query.raw.width(),
+        query.raw.height(),
+        query.margin,
+        query.problem.start.x,
+        query.problem.start.y,
+        query.problem.goal.x,
+        query.problem.goal.y
+    );
+    println!(
+        "{seeds} seeds per planner, the paper's parameters; model {}\n",
+        predictor.name()
+    );
+    println!("| planner | length (cells) | time (ms) | smoothness (rad) | success |");
+    println!("|---|---|---|---|---|");
+    let options = GuidedOptions::default();
+    for kind in PLANNERS {
+        let mut config = kind.paper_config();
+        let runs = if kind == PlannerKind::LtaStar {
+            1
+        } else {
+            seeds
+        };
+        let mut solutions: Vec<Solution> = Vec::new();
+        for seed in 0..runs {
+            config.record_tree = seed == 0; // the picture's tree; not timed differently enough to matter
+            solutions.push(cnrrt::plan_guided(
+                kind, query, &predictor, &options, &config, seed,
+            )?);
+        }
+        let ok: Vec<&Solution> = solutions.iter().filter(|s| s.is_success()).collect();
+        let lengths: Vec<f64> = ok.iter().map(|s| s.length).collect();
+        let smooth: Vec<f64> = ok.iter().map(|s| s.smoothness).collect();
+        let times: Vec<f64> = solutions
+            .iter()
+            .skip(1)
+            .map(|s| s.elapsed.as_secs_f64() * 1e3)
+            .collect();
+        let times = if times.is_empty() {
+            vec![solutions[0].elapsed.as_secs_f64() * 1e3]
+        } else {
+            times // the first run records the tree and warms caches; the others are timed
+        };
+        println!(
+            "| {} | {} | {} | {} | {}/{} |",
+            kind.name(),
+            show(&lengths, 1),
+            show(&times, 1),
+            show(&smooth, 2),
+            ok.len(),
+            solutions.len()
+        );
+        // The picture of the first run, with the region the planner followed.
+        let first = &solutions[0];
+        let region = cnrrt::region_of(kind)
+            .map(|k| -> Result<_, Box<dyn Error>> {
+                Ok(cnrrt::predict_regions(&predictor, query)?.mask(k, options.threshold))
+            })
+            .transpose()?;
+        let svg = plan_picture(kind, query, region.as_ref(), first).to_svg();
+        write_picture(&out.join(format!("{}.svg", kind.name())), &svg)?;
+        write_picture(&out.join(format!("{}.png", kind.name())), &svg)?;
+    }
+    println!("\npictures: {}/<planner>.svg and .png", out.display());
+    Ok(())
+}
+
+#[allow(dead_code)] // custom_map does not use it
+/// Loads fixture scenario `map` (e.g. `hard/map1.png`) from `fixtures/maps`.
+pub fn fixture(map: &str) -> Result<Query, Box<dyn Error>> {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures/maps");
+    let text = std::fs::read_to_string(dir.join("scenarios.json"))?;
+    let scenarios: Vec<cnrrt::corners::generate::Scenario> = serde_json::from_str(&text)?;
+    let s = scenarios
+        .iter()
+        .find(|s| s.map == map)
+        .ok_or_else(|| format!("no scenario for {map} in fixtures/maps/scenarios.json"))?;
+    let raw = cnrrt::grid::io::load_map(dir.join(&s.map))?;
+    let start = cnrrt::core::Point::new(s.start[0], s.start[1]);
+    let goal = cnrrt::core::Point::new(s.goal[0], s.goal[1]);
+    Ok(Query::new(raw, s.margin, start, goal)?)
+}

@@ -1,0 +1,203 @@
+//! The learned planners through the facade with the shipped model: every fixture problem,
+//! checked by the brute-force validity reference, plus the model lookup and the noise.
+#![cfg(feature = "neural")]
+use cnrrt::core::Point;
+use cnrrt::corners::generate::Scenario;
+use cnrrt::grid::{io, reference};
+use cnrrt::{GuidedOptions, Noise, PlanError, PlannerKind, Predictor, Query};
+use std::path::{Path, PathBuf};
+use std::sync::OnceLock;
+
+const LEARNED: [PlannerKind; 3] = [
+    PlannerKind::NeuralRrtStar,
+    PlannerKind::NeuralInformedRrtStar,
+    PlannerKind::ConvexNeuralRrtStar,
+];
+
+fn predictor() -> &'static Predictor {
+    static P: OnceLock<Predictor> = OnceLock::new();
+    P.get_or_init(|| {
+        cnrrt::load_predictor(None).expect("the shipped model is found from the repository")
+    })
+}
+
+fn fixtures() -> Vec<(String, Query)> {
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("fixtures/maps");
+    let text = std::fs::read_to_string(dir.join("scenarios.json")).unwrap();
+    let scenarios: Vec<Scenario> = serde_json::from_str(&text).unwrap();
+    scenarios
+        .into_iter()
+        .map(|s| {
+            let raw = io::load_map(dir.join(&s.map)).unwrap();
+            let q = Query::new(
+                raw,
+                s.margin,
+                Point::new(s.start[0], s.start[1]),
+                Point::new(s.goal[0], s.goal[1]),
+            )
+            .unwrap();
+            (s.map, q)
+        })
+        .collect()
+}
+
+#[test]
+fn learned_planners_find_valid_paths_on_every_fixture() {
+    let options = GuidedOptions::default();
+    for (name, q) in fixtures() {
+        let prediction = cnrrt::predict_regions(predictor(), &q).unwrap();
+        for kind in LEARNED {
+            let config = kind.paper_config();
+            let s =
+                cnrrt::plan_with_prediction(kind, &q, &prediction, &options, &config, 0).unwrap();
+            if !s.is_success() {
+                // Success rates are the bench's business (docs/results); a failure must be clean.
+                assert!(
+                    s.path.is_empty() && s.length.is_infinite(),
+                    "{kind} on {name}"
+                );
+                continue;
+            }
+            assert_eq!(s.path.first(), Some(&q.problem.start));
+            assert_eq!(s.path.last(), Some(&q.problem.goal));
+            assert!(
+                reference::is_valid_path_brute_force(&q.planning, &s.path),
+                "{kind} on {name}: invalid path"
+            );
+            let inference = s.inference.expect("learned planners report inference");
+            assert!(inference <= s.elapsed);
+            let straight = q.problem.straight_line_distance();
+            assert!(s.length >= straight - 1e-9);
+            // Same seed, same path.
+            let again =
+                cnrrt::plan_with_prediction(kind, &q, &prediction, &options, &config, 0).unwrap();
+            assert_eq!(again.path, s.path);
+        }
+    }
+}
+
+#[test]
+fn plan_guided_times_the_inference_and_skips_it_for_classical_planners() {
+    let (_, q) = fixtures().remove(12);
+    let kind = PlannerKind::ConvexNeuralRrtStar;
+    let s = cnrrt::plan_guided(
+        kind,
+        &q,
+        predictor(),
+        &GuidedOptions::default(),
+        &kind.paper_config(),
+        1,
+    )
+    .unwrap();
+    assert!(
+        s.inference
+            .is_some_and(|d| d > std::time::Duration::ZERO && d <= s.elapsed)
+    );
+    let r = cnrrt::plan_guided(
+        PlannerKind::RrtStar,
+        &q,
+        predictor(),
+        &GuidedOptions::default(),
+        &PlannerKind::RrtStar.paper_config(),
+        1,
+    )
+    .unwrap();
+    assert!(r.inference.is_none());
+    let direct = cnrrt::plan(
+        PlannerKind::RrtStar,
+        &q,
+        None,
+        &PlannerKind::RrtStar.paper_config(),
+        1,
+    )
+    .unwrap();
+    assert_eq!(r.path, direct.path);
+}
+
+#[test]
+fn noise_is_seeded_and_deleting_everything_leaves_a_working_planner() {
+    let (_, q) = fixtures().remove(15);
+    let prediction = cnrrt::predict_regions(predictor(), &q).unwrap();
+    let kind = PlannerKind::ConvexNeuralRrtStar;
+    let config = kind.paper_config();
+    let clean =
+        cnrrt::plan_with_prediction(kind, &q, &prediction, &GuidedOptions::default(), &config, 4)
+            .unwrap();
+    for noise in [
+        Noise::Shift { sigma: 2.0 },
+        Noise::Shift { sigma: 4.0 },
+        Noise::Delete { fraction: 0.3 },
+        Noise::Delete { fraction: 0.6 },
+    ] {
+        let options = GuidedOptions {
+            noise,
+            ..GuidedOptions::default()
+        };
+        let a = cnrrt::plan_with_prediction(kind, &q, &prediction, &options, &config, 4).unwrap();
+        let b = cnrrt::plan_with_prediction(kind, &q, &prediction, &options, &config, 4).unwrap();
+        assert_eq!(a.path, b.path, "{noise:?} is not seeded");
+        if a.is_success() {
+            assert!(reference::is_valid_path_brute_force(&q.planning, &a.path));
+        }
+    }
+    // With every predicted corner deleted the sampler falls back to the other sets: a valid
+    // path or a clean failure, and the rescue (uniform samples after 100 idle iterations)
+    // then finds a path.
+    let none = GuidedOptions {
+        noise: Noise::Delete { fraction: 1.0 },
+        ..GuidedOptions::default()
+    };
+    let s = cnrrt::plan_with_prediction(kind, &q, &prediction, &none, &config, 4).unwrap();
+    assert!(if s.is_success() {
+        reference::is_valid_path_brute_force(&q.planning, &s.path)
+    } else {
+        s.path.is_empty()
+    });
+    let rescued = GuidedOptions {
+        sampler: cnrrt::SamplerOptions {
+            rescue_after: Some(100),
+            rescue_share: 0.6,
+            ..cnrrt::SamplerOptions::default()
+        },
+        ..none
+    };
+    let s = cnrrt::plan_with_prediction(kind, &q, &prediction, &rescued, &config, 4).unwrap();
+    assert!(s.is_success() && reference::is_valid_path_brute_force(&q.planning, &s.path));
+    assert!(
+        clean.path.is_empty() || reference::is_valid_path_brute_force(&q.planning, &clean.path)
+    );
+    let bad = GuidedOptions {
+        noise: Noise::Delete { fraction: 2.0 },
+        ..GuidedOptions::default()
+    };
+    assert!(matches!(
+        cnrrt::plan_with_prediction(kind, &q, &prediction, &bad, &config, 4),
+        Err(PlanError::Noise(_))
+    ));
+}
+
+#[test]
+fn a_missing_model_says_where_it_looked() {
+    let missing = Path::new("/nonexistent/guidance.onnx");
+    let e = cnrrt::load_predictor(Some(missing)).unwrap_err();
+    assert!(matches!(e, PlanError::ModelNotFound(_)));
+    let message = e.to_string();
+    assert!(
+        message.contains("/nonexistent/guidance.onnx") && message.contains("CNRRT_MODEL"),
+        "{message}"
+    );
+    // Without an override the lookup ends at this checkout's fixtures.
+    let found = cnrrt::models::find_model(None).unwrap();
+    assert!(found.ends_with("fixtures/models/guidance.onnx"));
+}
+
+#[test]
+fn a_learned_planner_without_a_prediction_is_a_clear_error() {
+    let (_, q) = fixtures().remove(0);
+    let kind = PlannerKind::NeuralRrtStar;
+    let e = cnrrt::plan(kind, &q, None, &kind.paper_config(), 0).unwrap_err();
+    assert!(matches!(
+        e,
+        PlanError::MissingPrediction(PlannerKind::NeuralRrtStar)
+    ));
+}
