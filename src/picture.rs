@@ -34,7 +34,7 @@ pub struct Picture<'a> {
     scale: f64,
 }
 
-const LEGEND_WIDTH: f64 = 210.0;
+const LEGEND_WIDTH: f64 = 280.0;
 
 impl<'a> Picture<'a> {
     /// A picture of `raw` and its planning grid `planning` (same size).
