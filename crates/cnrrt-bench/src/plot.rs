@@ -45,14 +45,18 @@ fn ticks(lo: f64, hi: f64) -> Vec<f64> {
         .collect()
 }
 
-fn tick_label(v: f64) -> String {
-    if v.abs() >= 1000.0 || v == v.round() {
-        format!("{v:.0}")
-    } else if v.abs() >= 1.0 {
-        format!("{v:.1}")
+/// `v` with as many decimals as the tick spacing needs.
+fn tick_label(v: f64, ticks: &[f64]) -> String {
+    let step = ticks
+        .windows(2)
+        .map(|w| w[1] - w[0])
+        .fold(f64::MAX, f64::min);
+    let decimals = if step.is_finite() && step > 0.0 {
+        (-step.log10().floor()).max(0.0) as usize
     } else {
-        format!("{v:.3}")
-    }
+        1
+    };
+    format!("{v:.decimals$}")
 }
 
 /// A line chart of `series` as a standalone SVG document.
@@ -100,7 +104,8 @@ pub fn line_chart(title: &str, x_label: &str, y_label: &str, series: &[Series]) 
         s,
         r##"<rect x="{LEFT}" y="{TOP}" width="{pw}" height="{ph}" fill="none" stroke="#333"/>"##
     );
-    for t in ticks(x0, x1) {
+    let xt = ticks(x0, x1);
+    for &t in &xt {
         let x = px(t);
         let _ = write!(
             s,
@@ -108,10 +113,11 @@ pub fn line_chart(title: &str, x_label: &str, y_label: &str, series: &[Series]) 
             TOP,
             TOP + ph,
             TOP + ph + 16.0,
-            tick_label(t)
+            tick_label(t, &xt)
         );
     }
-    for t in ticks(y0, y1) {
+    let yt = ticks(y0, y1);
+    for &t in &yt {
         let y = py(t);
         let _ = write!(
             s,
@@ -119,7 +125,7 @@ pub fn line_chart(title: &str, x_label: &str, y_label: &str, series: &[Series]) 
             LEFT + pw,
             LEFT - 6.0,
             y + 4.0,
-            tick_label(t)
+            tick_label(t, &yt)
         );
     }
     let _ = write!(
@@ -291,6 +297,16 @@ mod tests {
         assert_eq!(t, vec![0.0, 200.0, 400.0, 600.0, 800.0, 1000.0]);
         let t = ticks(251.3, 263.9);
         assert!(t.iter().all(|v| (251.3..=263.9).contains(v)) && t.len() >= 3);
+    }
+
+    #[test]
+    fn tick_labels_have_the_decimals_the_spacing_needs() {
+        let t = ticks(1.0, 1.3);
+        let labels: Vec<String> = t.iter().map(|&v| tick_label(v, &t)).collect();
+        let mut unique = labels.clone();
+        unique.dedup();
+        assert_eq!(unique.len(), labels.len(), "{labels:?}");
+        assert_eq!(tick_label(400.0, &ticks(0.0, 1000.0)), "400");
     }
 
     #[test]
