@@ -213,14 +213,13 @@ pub fn plan(
     config: &RrtStarConfig,
     seed: u64,
 ) -> Result<Solution, PlanError> {
-    plan_inner(
+    plan_with_options(
         kind,
         query,
         prediction,
         &SamplerOptions::default(),
         config,
         seed,
-        &|parts| Ok(parts),
     )
 }
 

@@ -92,6 +92,23 @@ pub fn fixture_problems(dir: impl AsRef<Path>) -> Result<Vec<BenchProblem>, Benc
         .collect()
 }
 
+/// The paper's five planners in its table order.
+pub const PAPER_PLANNERS: [PlannerKind; 5] = [
+    PlannerKind::RrtStar,
+    PlannerKind::NeuralRrtStar,
+    PlannerKind::NeuralInformedRrtStar,
+    PlannerKind::ConvexNeuralRrtStar,
+    PlannerKind::LtaStar,
+];
+
+/// The four sampling planners of [`PAPER_PLANNERS`] (all but LTA*).
+pub const SAMPLING_PLANNERS: [PlannerKind; 4] = [
+    PlannerKind::RrtStar,
+    PlannerKind::NeuralRrtStar,
+    PlannerKind::NeuralInformedRrtStar,
+    PlannerKind::ConvexNeuralRrtStar,
+];
+
 /// What to run.
 #[derive(Clone, Debug)]
 pub struct Protocol {
@@ -112,13 +129,7 @@ impl Default for Protocol {
     /// RRT*, LTA*), 10 seeds each.
     fn default() -> Self {
         Self {
-            planners: vec![
-                PlannerKind::RrtStar,
-                PlannerKind::NeuralRrtStar,
-                PlannerKind::NeuralInformedRrtStar,
-                PlannerKind::ConvexNeuralRrtStar,
-                PlannerKind::LtaStar,
-            ],
+            planners: PAPER_PLANNERS.to_vec(),
             seeds: 10,
             guided: cnrrt::GuidedOptions::default(),
             keep_traces: false,

@@ -4,7 +4,10 @@
 //! against the LTA* optimum (docs/results/neural-quality.md).
 use clap::{Parser, Subcommand};
 use cnrrt::PlannerKind;
-use cnrrt_bench::{DENSITIES, Protocol, Run, Stat, density_name, fixture_problems, run, summarise};
+use cnrrt_bench::{
+    DENSITIES, PAPER_PLANNERS, Protocol, Run, SAMPLING_PLANNERS, Stat, density_name,
+    fixture_problems, run, summarise,
+};
 use std::fmt::Write as _;
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -236,13 +239,6 @@ fn quality(
     let problems = fixture_problems(cnrrt_bench::fixtures_dir())?;
     let predictor = cnrrt::load_predictor(model.as_deref())?;
     let protocol = Protocol {
-        planners: vec![
-            PlannerKind::RrtStar,
-            PlannerKind::NeuralRrtStar,
-            PlannerKind::NeuralInformedRrtStar,
-            PlannerKind::ConvexNeuralRrtStar,
-            PlannerKind::LtaStar,
-        ],
         seeds,
         guided: cnrrt::GuidedOptions {
             corner_radius,
@@ -266,12 +262,7 @@ fn quality(
     };
     // Length relative to the LTA* optimum, per successful run.
     let excess = |r: &Run| Some(r.length? / optimum(&r.map)? - 1.0);
-    let learned = [
-        PlannerKind::RrtStar,
-        PlannerKind::NeuralRrtStar,
-        PlannerKind::NeuralInformedRrtStar,
-        PlannerKind::ConvexNeuralRrtStar,
-    ];
+    let learned = SAMPLING_PLANNERS;
 
     let mut md = String::new();
     writeln!(
@@ -516,12 +507,7 @@ fn convergence(
     use cnrrt_bench::plot::{Series, line_chart};
     let problems = fixture_problems(cnrrt_bench::fixtures_dir())?;
     let predictor = cnrrt::load_predictor(model.as_deref())?;
-    let planners = [
-        PlannerKind::RrtStar,
-        PlannerKind::NeuralRrtStar,
-        PlannerKind::NeuralInformedRrtStar,
-        PlannerKind::ConvexNeuralRrtStar,
-    ];
+    let planners = SAMPLING_PLANNERS;
     let optimum: Vec<f64> = problems
         .iter()
         .map(|p| {
@@ -931,13 +917,7 @@ fn scaling(
     use cnrrt::grid::io;
     use cnrrt_bench::plot::{Series, line_chart};
     let predictor = cnrrt::load_predictor(model.as_deref())?;
-    let planners = [
-        PlannerKind::RrtStar,
-        PlannerKind::NeuralRrtStar,
-        PlannerKind::NeuralInformedRrtStar,
-        PlannerKind::ConvexNeuralRrtStar,
-        PlannerKind::LtaStar,
-    ];
+    let planners = PAPER_PLANNERS;
     let sizes = [256usize, 512, 1024];
     let mut md = String::new();
     writeln!(
