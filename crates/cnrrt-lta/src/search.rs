@@ -185,6 +185,18 @@ impl PartialOrd for Entry {
     }
 }
 
+/// The path from the start to the goal by `parent` links.
+fn path_of(points: &[Point], parent: &[u32]) -> Vec<Point> {
+    let mut path = Vec::new();
+    let mut n = GOAL;
+    while n != u32::MAX {
+        path.push(points[n as usize]);
+        n = parent[n as usize];
+    }
+    path.reverse();
+    path
+}
+
 /// The path from the start to `node` by `parent` links, made taut (collinear waypoints
 /// removed: they add no length).
 fn finish(
@@ -194,14 +206,7 @@ fn finish(
     expanded: usize,
     started: Instant,
 ) -> Solution {
-    let mut path = Vec::new();
-    let mut n = GOAL;
-    while n != u32::MAX {
-        path.push(points[n as usize]);
-        n = parent[n as usize];
-    }
-    path.reverse();
-    let taut = shortcut_path(&path, grid);
+    let taut = shortcut_path(&path_of(points, parent), grid);
     let mut s = Solution::from_path(taut, expanded, started.elapsed());
     s.stop_reason = StopReason::SearchComplete;
     s
@@ -227,7 +232,7 @@ pub fn lta_star(grid: &OccupancyGrid, problem: &Problem) -> Result<LtaSolution, 
 /// straight-line distance and a grid distance from the goal scaled down to a lower bound
 /// (one linear fill of the grid, which also settles an unreachable goal at once):
 ///
-/// 1. *Tangent pass* (fast, not exact on its own): weighted (`f = g + 3h`) and expanding a
+/// 1. *Tangent pass* (fast, not exact on its own): weighted (`f = g + 1.25h`) and expanding a
 ///    node `c` reached from `u` only toward corners `w` where the turn `u → c → w` wraps
 ///    around `c`'s own obstacle cell — the local-tangent rule. Its path gives a bound `U`.
 /// 2. *Exact pass*: plain A* over every corner, pushing only entries with `f < U`. The first
@@ -256,7 +261,7 @@ pub fn lta_star_with_corners(
     }
     // The grid-distance heuristic: a linear fill from the goal that stops at the start, and
     // settles an unreachable goal at once.
-    let Some(distance) = grid_distances(grid, &goal, &problem.start) else {
+    let Some(h) = grid_heuristics(grid, &points, &goal, &problem.start) else {
         let mut s = Solution::no_path(0, started.elapsed());
         s.stop_reason = StopReason::SearchComplete;
         return Ok(LtaSolution {
@@ -264,11 +269,7 @@ pub fn lta_star_with_corners(
             corners: n - 2,
         });
     };
-    let h: Vec<f64> = points
-        .iter()
-        .map(|p| heuristic(grid, &distance, p, &goal))
-        .collect();
-    let buckets = Buckets::new(&points, grid.width(), grid.height());
+    let buckets = Buckets::new(&points, &h, grid.width(), grid.height());
     let search = Search {
         grid,
         points: &points,
@@ -277,7 +278,7 @@ pub fn lta_star_with_corners(
         buckets: &buckets,
     };
     let mut expanded = 0;
-    let tangent = search.run(3.0, true, f64::INFINITY, &mut expanded);
+    let tangent = search.run(TANGENT_WEIGHT, true, f64::INFINITY, &mut expanded);
     let bound = tangent.as_ref().map_or(f64::INFINITY, |(len, _)| *len);
     let exact = search.run(1.0, false, bound, &mut expanded);
     let solution = match exact.or(tangent) {
@@ -294,6 +295,11 @@ pub fn lta_star_with_corners(
     })
 }
 
+/// The tangent pass's heuristic weight: greedier passes end sooner but with a looser bound
+/// for the exact pass; 1.25 gave the least total time on the fixture problems (1.0 to 10
+/// tried, docs/results/README.md).
+const TANGENT_WEIGHT: f64 = 1.25;
+
 /// Cells between the probe points of [`Search::certainly_blocked`].
 const PROBE_SPACING: f64 = 4.0;
 
@@ -309,33 +315,79 @@ struct Search<'a> {
 /// Corners filed by square blocks of the map, so an expansion can skip whole blocks that
 /// cannot hold a successor inside the current bound.
 struct Buckets {
-    /// `(x_min, y_min, x_max, y_max)` of each block's cell centres, and its corner ids.
-    blocks: Vec<([f64; 4], Vec<u32>)>,
+    /// `(x_min, y_min, x_max, y_max)` of each block's cell centres, the smallest heuristic of
+    /// its corners, and its corner ids.
+    blocks: Vec<([f64; 4], f64, Vec<u32>)>,
 }
 
-/// Grid distance from the goal's cell, in fifths of a cell: 8-connected moves over free
+/// Reusable buffers of the grid fill: a query allocates nothing once its thread has run one
+/// of the same size (fresh large allocations cost page faults on every query).
+#[derive(Default)]
+struct FillScratch {
+    dist: Vec<u32>,
+    buckets: [Vec<u32>; 8],
+}
+
+thread_local! {
+    static FILL_SCRATCH: std::cell::RefCell<FillScratch> = std::cell::RefCell::default();
+}
+
+/// The heuristic of every point in `points` ([`heuristic`]), from one grid fill: the grid
+/// distance from the goal's cell, in fifths of a cell, over 8-connected moves between free
 /// cells, 5 along an axis and 7 on a diagonal, diagonals allowed whenever the target is free
 /// (a relaxation of SPEC's rule). Dial's bucket queue, linear in the cells it settles.
 ///
 /// The fill stops once `stop_at`'s cell is settled, at distance `F`: every cell not settled
-/// then is at least `F` away, and its entry is `F` (a valid lower bound, still consistent —
-/// see [`heuristic`]). `None` when `stop_at` cannot reach the goal.
-fn grid_distances(grid: &OccupancyGrid, goal: &Point, stop_at: &Point) -> Option<Vec<u32>> {
+/// then is at least `F` away and reads as `F` (a valid lower bound, still consistent — see
+/// [`heuristic`]). `None` when `stop_at` cannot reach the goal.
+fn grid_heuristics(
+    grid: &OccupancyGrid,
+    points: &[Point],
+    goal: &Point,
+    stop_at: &Point,
+) -> Option<Vec<f64>> {
+    FILL_SCRATCH.with(|scratch| {
+        let mut scratch = scratch.borrow_mut();
+        let FillScratch { dist, buckets } = &mut *scratch;
+        let f = grid_fill(grid, goal, stop_at, dist, buckets)?;
+        let pw = grid.width() + 2;
+        Some(
+            points
+                .iter()
+                .map(|p| {
+                    let d = grid
+                        .cell_of(p)
+                        .map_or(0, |(r, c)| dist[(r + 1) * pw + c + 1].min(f));
+                    heuristic(p, goal, d)
+                })
+                .collect(),
+        )
+    })
+}
+
+/// The fill behind [`grid_heuristics`] into `dist` (the grid with a one-cell border, row
+/// pitch `width + 2`); returns `F`, the distance at which `stop_at` settled.
+fn grid_fill(
+    grid: &OccupancyGrid,
+    goal: &Point,
+    stop_at: &Point,
+    dist: &mut Vec<u32>,
+    buckets: &mut [Vec<u32>; 8],
+) -> Option<u32> {
     let (w, h) = (grid.width(), grid.height());
     let (pw, ph) = (w + 2, h + 2);
     // Occupied cells and a one-cell border get distance 0, which no relaxation can lower:
     // one load and one comparison per neighbour, and no bounds tests beyond the slice's.
     let padded = |p: &Point| grid.cell_of(p).map(|(r, c)| (r + 1) * pw + c + 1);
     let (goal_i, stop_i) = (padded(goal)?, padded(stop_at)?);
-    let mut dist = vec![0u32; pw * ph];
+    dist.clear();
+    dist.resize(pw * ph, 0);
     for (r, row) in grid.cells().chunks_exact(w).enumerate() {
         for (d, &occ) in dist[(r + 1) * pw + 1..(r + 1) * pw + 1 + w]
             .iter_mut()
             .zip(row)
         {
-            if !occ {
-                *d = u32::MAX;
-            }
+            *d = if occ { 0 } else { u32::MAX };
         }
     }
     let steps: [(isize, u32); 8] = [
@@ -348,17 +400,18 @@ fn grid_distances(grid: &OccupancyGrid, goal: &Point, stop_at: &Point) -> Option
         (pw as isize - 1, 7),
         (pw as isize + 1, 7),
     ];
-    let mut buckets: [Vec<u32>; 8] = Default::default();
+    for b in buckets.iter_mut() {
+        b.clear();
+    }
     dist[goal_i] = 0;
     buckets[0].push(goal_i as u32);
     let mut pending = 1usize;
     let mut d = 0u32;
-    let mut reached = None;
-    'fill: while pending > 0 {
+    while pending > 0 {
         let slot = (d % 8) as usize;
         // Relaxations from distance d land in slots d + 5 and d + 7, never in d's own: the
         // bucket can be taken whole and handed back empty (keeping its allocation).
-        let current = std::mem::take(&mut buckets[slot]);
+        let mut current = std::mem::take(&mut buckets[slot]);
         pending -= current.len();
         for &i in &current {
             let i = i as usize;
@@ -366,8 +419,9 @@ fn grid_distances(grid: &OccupancyGrid, goal: &Point, stop_at: &Point) -> Option
                 continue; // stale
             }
             if i == stop_i {
-                reached = Some(d);
-                break 'fill;
+                current.clear();
+                buckets[slot] = current;
+                return Some(d);
             }
             for (off, cost) in steps {
                 let j = (i as isize + off) as usize;
@@ -379,21 +433,11 @@ fn grid_distances(grid: &OccupancyGrid, goal: &Point, stop_at: &Point) -> Option
                 }
             }
         }
-        let mut current = current;
         current.clear();
         buckets[slot] = current;
         d += 1;
     }
-    let f = reached?;
-    let mut out = Vec::with_capacity(w * h);
-    for r in 0..h {
-        out.extend(
-            dist[(r + 1) * pw + 1..(r + 1) * pw + 1 + w]
-                .iter()
-                .map(|&v| v.min(f)),
-        );
-    }
-    Some(out)
+    None
 }
 
 /// An admissible, consistent estimate of the corner-path distance from `p` to the goal:
@@ -406,22 +450,18 @@ fn grid_distances(grid: &OccupancyGrid, goal: &Point, stop_at: &Point) -> Option
 /// consecutive segments join at cell centres; endpoints off a cell centre cost at most
 /// `√2 / 2` each, hence the `√2` subtracted. Capping every distance at the same `F` keeps
 /// `h(u) ≤ |uw| + h(w)` on every edge, so A* stays exact.
-fn heuristic(grid: &OccupancyGrid, distance: &[u32], p: &Point, goal: &Point) -> f64 {
+fn heuristic(p: &Point, goal: &Point, grid_distance: u32) -> f64 {
     let straight = nalgebra_distance(p, goal);
-    let Some((r, c)) = grid.cell_of(p) else {
-        return straight;
-    };
-    let d = distance[r * grid.width() + c];
-    straight.max(f64::from(d) / (5.0 * 1.0771) - std::f64::consts::SQRT_2)
+    straight.max(f64::from(grid_distance) / (5.0 * 1.0771) - std::f64::consts::SQRT_2)
 }
 
 /// Cells per block side.
 const BLOCK: usize = 16;
 
 impl Buckets {
-    fn new(points: &[Point], width: usize, height: usize) -> Self {
+    fn new(points: &[Point], h: &[f64], width: usize, height: usize) -> Self {
         let (bw, bh) = (width.div_ceil(BLOCK), height.div_ceil(BLOCK));
-        let mut blocks: Vec<([f64; 4], Vec<u32>)> = (0..bw * bh)
+        let mut blocks: Vec<([f64; 4], f64, Vec<u32>)> = (0..bw * bh)
             .map(|i| {
                 let (bx, by) = ((i % bw) * BLOCK, (i / bw) * BLOCK);
                 let b = [
@@ -430,7 +470,7 @@ impl Buckets {
                     (bx + BLOCK - 1) as f64,
                     (by + BLOCK - 1) as f64,
                 ];
-                (b, Vec::new())
+                (b, f64::INFINITY, Vec::new())
             })
             .collect();
         for (id, p) in points.iter().enumerate().skip(2) {
@@ -438,9 +478,11 @@ impl Buckets {
                 (p.x.max(0.0) as usize / BLOCK).min(bw - 1),
                 (p.y.max(0.0) as usize / BLOCK).min(bh - 1),
             );
-            blocks[by * bw + bx].1.push(id as u32);
+            let block = &mut blocks[by * bw + bx];
+            block.1 = block.1.min(h[id]);
+            block.2.push(id as u32);
         }
-        blocks.retain(|(_, ids)| !ids.is_empty());
+        blocks.retain(|(_, _, ids)| !ids.is_empty());
         Self { blocks }
     }
 }
@@ -539,22 +581,26 @@ impl Search<'_> {
                 (c.x - u.x, c.y - u.y)
             });
             let budget = best - e.g;
-            // A successor w needs |cw| + h(w) < budget; a block whose distances to c and to
-            // the goal already sum past the budget holds none.
-            let blocks = self.buckets.blocks.iter().filter(|(b, _)| {
-                budget.is_infinite() || box_distance(&c, b) + box_distance(&goal, b) < budget
-            });
-            for &w in blocks.flat_map(|(_, ids)| ids) {
+            // A successor w needs |cw| + h(w) < budget; a block whose distance to c plus its
+            // smallest h already passes the budget holds none.
+            let blocks = self
+                .buckets
+                .blocks
+                .iter()
+                .filter(|(b, min_h, _)| box_distance(&c, b) + min_h < budget);
+            for &w in blocks.flat_map(|(_, _, ids)| ids) {
                 let wi = w as usize;
                 if closed[wi] || wi == v {
                     continue;
                 }
                 let q = points[wi];
                 let b = (q.x - c.x, q.y - c.y);
-                let d = (b.0 * b.0 + b.1 * b.1).sqrt();
-                if d + h[wi] >= budget {
+                let (d2, room) = (b.0 * b.0 + b.1 * b.1, budget - h[wi]);
+                // d + h(w) < budget without the square root, for the many that fail it.
+                if room <= 0.0 || d2 >= room * room {
                     continue;
                 }
+                let d = d2.sqrt();
                 // Segments through either end's own obstacle cell are invalid: drop them
                 // before they cost a heap entry and a check.
                 if v >= 2 && segment_enters_square(b, self.obstacle[v]) {
