@@ -2,7 +2,7 @@
 //! learned planners, a predicted region), get the common [`Solution`].
 use crate::core::{
     ConfigError, ConvexHybrid, CornerSets, Informed, Neural, NeuralInformed, Point, Problem,
-    ProblemError, Rescue, RrtStar, RrtStarConfig, Solution, Uniform,
+    ProblemError, Rescue, RrtStar, RrtStarConfig, Solution, Uniform, Validity,
 };
 use crate::corners::{CornerPartition, convex_corners, partition_corners};
 use crate::grid::{GridError, Mask, OccupancyGrid};
@@ -179,7 +179,18 @@ impl Query {
     ) -> Result<Self, PlanError> {
         let planning = raw.inflate(margin)?;
         let problem = Problem::new(start, goal, planning.bounds())?;
-        problem.check_valid(&planning)?;
+        problem.check_valid(&raw)?;
+        // Free on the map but not on the planning grid: say it is the margin.
+        for (which, p) in [("start", start), ("goal", goal)] {
+            if !planning.is_valid_point(&p) {
+                return Err(ProblemError::InMargin {
+                    which,
+                    point: [p.x, p.y],
+                    margin,
+                }
+                .into());
+            }
+        }
         Ok(Self {
             raw,
             planning,
@@ -252,6 +263,31 @@ impl Default for SamplerOptions {
     }
 }
 
+impl SamplerOptions {
+    /// Checks every probability is in `[0, 1]` (the planners check again; this lets a caller
+    /// reject bad settings before loading a mask or a model).
+    ///
+    /// ```
+    /// use cnrrt::SamplerOptions;
+    /// assert!(SamplerOptions::default().validate().is_ok());
+    /// let bad = SamplerOptions { alpha_explore: -0.1, ..SamplerOptions::default() };
+    /// assert!(bad.validate().unwrap_err().to_string().contains("alpha_explore"));
+    /// ```
+    pub fn validate(&self) -> Result<(), ConfigError> {
+        for (name, value) in [
+            ("neural_alpha", self.neural_alpha),
+            ("alpha_explore", self.alpha_explore),
+            ("alpha_pred", self.alpha_pred),
+            ("rescue_share", self.rescue_share),
+        ] {
+            if !(0.0..=1.0).contains(&value) {
+                return Err(ConfigError::Probability { name, value });
+            }
+        }
+        Ok(())
+    }
+}
+
 /// [`plan`] with other sampling probabilities (the sensitivity study of paper §4.3). A
 /// probability outside `[0, 1]` is a [`PlanError::Config`].
 ///
@@ -294,6 +330,7 @@ pub(crate) fn plan_inner(
     perturb: &Perturb<'_>,
 ) -> Result<Solution, PlanError> {
     let started = Instant::now();
+    options.validate()?;
     let planner = RrtStar::new(config.clone())?;
     let grid = &query.planning;
     let predicted_points = |mask: &Mask| -> Result<Vec<Point>, PlanError> {

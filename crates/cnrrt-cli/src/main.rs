@@ -3,7 +3,7 @@
 //! Every failure prints one line on stderr and exits non-zero; nothing panics.
 use clap::{Parser, Subcommand};
 use cnrrt::core::Point;
-use cnrrt::{PlannerKind, Query, plan};
+use cnrrt::{PlannerKind, Query, SamplerOptions, plan_with_options};
 use cnrrt_corners::convex_corners;
 use cnrrt_corners::generate::{
     Density, GeneratorOptions, Scenario, benchmark_set, generate_map, scenarios_to_json,
@@ -142,6 +142,20 @@ enum Command {
         /// Shortcut the path after planning (off in the paper).
         #[arg(long)]
         shortcut: bool,
+        /// Neural and Neural Informed RRT*: probability of sampling the predicted region
+        /// (paper: 0.5).
+        #[arg(long, allow_negative_numbers = true)]
+        neural_alpha: Option<f64>,
+        /// Convex-Neural RRT*: probability of a corner outside the hull (paper: 0.2).
+        #[arg(long, allow_negative_numbers = true)]
+        alpha_explore: Option<f64>,
+        /// Convex-Neural RRT*: inside the hull, probability of a predicted corner (paper: 0.5).
+        #[arg(long, allow_negative_numbers = true)]
+        alpha_pred: Option<f64>,
+        /// Convex-Neural RRT*: mix in uniform samples after this many iterations without a
+        /// path (off in the paper; docs/decisions.md).
+        #[arg(long)]
+        rescue_after: Option<usize>,
         /// Also draw the plan (obstacles, margin, corners, prediction, hull, tree, path):
         /// SVG, or PNG when the file name ends in .png.
         #[arg(long)]
@@ -184,23 +198,40 @@ impl<E: std::fmt::Display> From<E> for Failure {
 
 /// Plans with a given mask, or (for the learned planners without one) with the shipped model;
 /// returns the solution and the mask the planner followed (for the picture).
+/// Where a learned planner's prediction comes from, and its sampling probabilities.
+struct Guidance<'a> {
+    mask: Option<PathBuf>,
+    model: Option<&'a Path>,
+    sampler: SamplerOptions,
+}
+
 fn plan_query(
     planner: PlannerKind,
     query: &Query,
-    mask: Option<PathBuf>,
-    model: Option<&Path>,
+    guidance: Guidance<'_>,
     config: &cnrrt::core::RrtStarConfig,
     seed: u64,
 ) -> Result<(cnrrt::core::Solution, Option<Mask>), Failure> {
+    let Guidance {
+        mask,
+        model,
+        sampler,
+    } = guidance;
+    // Bad probabilities are reported before any file is read or model run.
+    sampler.validate()?;
     let mask = mask.map(Mask::load).transpose()?;
     if mask.is_some() || !planner.needs_prediction() {
-        return Ok((plan(planner, query, mask.as_ref(), config, seed)?, mask));
+        let s = plan_with_options(planner, query, mask.as_ref(), &sampler, config, seed)?;
+        return Ok((s, mask));
     }
     #[cfg(feature = "neural")]
     {
         let predictor = cnrrt::load_predictor(model)?;
         let prediction = cnrrt::predict_regions(&predictor, query)?;
-        let options = cnrrt::GuidedOptions::default();
+        let options = cnrrt::GuidedOptions {
+            sampler,
+            ..Default::default()
+        };
         let s = cnrrt::plan_with_prediction(planner, query, &prediction, &options, config, seed)?;
         let region = cnrrt::region_of(planner).map(|k| prediction.mask(k, options.threshold));
         Ok((s, region))
@@ -376,6 +407,10 @@ fn run(cli: Cli) -> Result<(), Failure> {
             step,
             radius,
             shortcut,
+            neural_alpha,
+            alpha_explore,
+            alpha_pred,
+            rescue_after,
             svg,
             json,
         } => {
@@ -392,7 +427,20 @@ fn run(cli: Cli) -> Result<(), Failure> {
             config.radius = radius.unwrap_or(config.radius);
             config.shortcut = shortcut;
             config.record_tree = svg.is_some();
-            let (s, mask) = plan_query(planner, &query, mask, model.as_deref(), &config, seed)?;
+            let defaults = SamplerOptions::default();
+            let sampler = SamplerOptions {
+                neural_alpha: neural_alpha.unwrap_or(defaults.neural_alpha),
+                alpha_explore: alpha_explore.unwrap_or(defaults.alpha_explore),
+                alpha_pred: alpha_pred.unwrap_or(defaults.alpha_pred),
+                rescue_after,
+                ..defaults
+            };
+            let guidance = Guidance {
+                mask,
+                model: model.as_deref(),
+                sampler,
+            };
+            let (s, mask) = plan_query(planner, &query, guidance, &config, seed)?;
             if let Some(file) = &svg {
                 write_picture(file, planner, &query, mask.as_ref(), &s)?;
             }

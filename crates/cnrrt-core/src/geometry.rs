@@ -172,12 +172,25 @@ pub enum ProblemError {
     },
     /// An endpoint is in collision: move it to free space.
     #[error(
-        "{which} {point:?} is not valid (inside an obstacle or the safety margin); expected a free point"
+        "{which} {point:?} is in an occupied cell (an obstacle, or its safety margin on an inflated grid); expected a free point"
     )]
     InCollision {
         /// `"start"` or `"goal"`.
         which: &'static str,
         /// The point given.
         point: [f64; 2],
+    },
+    /// An endpoint is free on the map as given but within the safety margin of an obstacle:
+    /// move it farther from obstacles or plan with a smaller margin.
+    #[error(
+        "{which} {point:?} lies inside the safety margin ({margin} cells) of an obstacle; expected a point farther from obstacles, or a smaller margin"
+    )]
+    InMargin {
+        /// `"start"` or `"goal"`.
+        which: &'static str,
+        /// The point given.
+        point: [f64; 2],
+        /// The margin in cells.
+        margin: f64,
     },
 }

@@ -69,6 +69,20 @@ fn extension(path: &Path) -> String {
 /// are occupied), `.yaml`/`.yml` ROS `map_server` maps, `.map` Moving AI maps.
 pub fn load_map(path: impl AsRef<Path>) -> Result<OccupancyGrid, MapError> {
     let path = path.as_ref();
+    if path.is_dir() {
+        // Before the extension: a folder named `maps` should not read as an unknown format.
+        let source = std::io::Error::new(
+            std::io::ErrorKind::IsADirectory,
+            "is a directory; expected a map file",
+        );
+        return Err(MapError::new(
+            path,
+            MapErrorKind::Io {
+                action: "read",
+                source,
+            },
+        ));
+    }
     match extension(path).as_str() {
         "png" | "pgm" | "pnm" | "pbm" | "ppm" => load_image(path),
         "yaml" | "yml" => load_ros_map(path).map(|m| m.grid),
