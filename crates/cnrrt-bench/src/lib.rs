@@ -324,3 +324,4 @@ pub fn density_name(d: Density) -> &'static str {
     }
 }
 pub mod plot;
+pub mod stress;

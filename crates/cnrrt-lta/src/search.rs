@@ -14,6 +14,12 @@ pub struct LtaSolution {
     pub solution: Solution,
     /// Corners in the graph (start and goal excluded).
     pub corners: usize,
+    /// Whether the path came from the grid fallback: the corners did not connect start and
+    /// goal (a passage one or two cells wide has no convex corner), so the path follows the
+    /// shortest 8-connected grid path under SPEC's rule, made taut. Its waypoints are cell
+    /// centres, not all of them corners, and it is not the corner-path optimum (there is
+    /// none). `false` whenever the corners suffice.
+    pub grid_fallback: bool,
 }
 
 impl LtaSolution {
@@ -257,6 +263,7 @@ pub fn lta_star_with_corners(
         return Ok(LtaSolution {
             solution: s,
             corners: n - 2,
+            grid_fallback: false,
         });
     }
     // The grid-distance heuristic: a linear fill from the goal that stops at the start, and
@@ -267,6 +274,7 @@ pub fn lta_star_with_corners(
         return Ok(LtaSolution {
             solution: s,
             corners: n - 2,
+            grid_fallback: false,
         });
     };
     let buckets = Buckets::new(&points, &h, grid.width(), grid.height());
@@ -281,18 +289,129 @@ pub fn lta_star_with_corners(
     let tangent = search.run(TANGENT_WEIGHT, true, f64::INFINITY, &mut expanded);
     let bound = tangent.as_ref().map_or(f64::INFINITY, |(len, _)| *len);
     let exact = search.run(1.0, false, bound, &mut expanded);
+    let mut grid_fallback = false;
     let solution = match exact.or(tangent) {
         Some((_, parent)) => finish(grid, &points, &parent, expanded, started),
-        None => {
-            let mut s = Solution::no_path(expanded, started.elapsed());
-            s.stop_reason = StopReason::SearchComplete;
-            s
-        }
+        // No corner path, though the fill reached the start: a passage without corners, or
+        // (the fill relaxes diagonals) no path at all. The grid search decides.
+        None => match grid_path(grid, &problem.start, &goal, &mut expanded) {
+            Some(path) => {
+                grid_fallback = true;
+                let mut s =
+                    Solution::from_path(shortcut_path(&path, grid), expanded, started.elapsed());
+                s.stop_reason = StopReason::SearchComplete;
+                s
+            }
+            None => {
+                let mut s = Solution::no_path(expanded, started.elapsed());
+                s.stop_reason = StopReason::SearchComplete;
+                s
+            }
+        },
     };
     Ok(LtaSolution {
         solution,
         corners: n - 2,
+        grid_fallback,
     })
+}
+
+/// The shortest path from `start` to `goal` through cell centres, moving between
+/// 8-neighbours along segments valid under SPEC's rule: an axis move needs the target cell
+/// free, a diagonal move all four cells of its 2×2 block (the segment crosses their common
+/// lattice corner). Each end joins its own cell's centre by a valid segment, or there is no
+/// path. A* with the octile heuristic; `expanded` counts the cells expanded.
+///
+/// Complete: two free cells are joined by a valid path exactly when they are edge-connected
+/// through free cells (`cnrrt_grid::Regions`), and axis moves alone follow any such chain.
+fn grid_path(
+    grid: &OccupancyGrid,
+    start: &Point,
+    goal: &Point,
+    expanded: &mut usize,
+) -> Option<Vec<Point>> {
+    let (s, g) = (grid.cell_of(start)?, grid.cell_of(goal)?);
+    let centre = |(r, c): (usize, usize)| OccupancyGrid::cell_center(r, c);
+    if !grid.is_valid_segment(start, &centre(s)) || !grid.is_valid_segment(&centre(g), goal) {
+        return None;
+    }
+    let (w, h) = (grid.width(), grid.height());
+    let index = |(r, c): (usize, usize)| r * w + c;
+    let octile = |(r, c): (usize, usize)| {
+        let (dr, dc) = (r.abs_diff(g.0) as f64, c.abs_diff(g.1) as f64);
+        dr.max(dc) + (std::f64::consts::SQRT_2 - 1.0) * dr.min(dc)
+    };
+    let free = |r: isize, c: isize| !grid.is_occupied(r, c);
+    let mut cost = vec![f64::INFINITY; w * h];
+    let mut parent = vec![u32::MAX; w * h];
+    let mut open = BinaryHeap::new();
+    cost[index(s)] = 0.0;
+    open.push(Entry {
+        f: octile(s),
+        g: 0.0,
+        node: index(s) as u32,
+        parent: u32::MAX,
+    });
+    while let Some(e) = open.pop() {
+        let i = e.node as usize;
+        if e.g > cost[i] {
+            continue;
+        }
+        let (r, c) = (i / w, i % w);
+        if (r, c) == g {
+            let mut cells = vec![centre((r, c))];
+            let mut k = parent[i];
+            while k != u32::MAX {
+                cells.push(centre((k as usize / w, k as usize % w)));
+                k = parent[k as usize];
+            }
+            cells.reverse();
+            let mut path = vec![*start];
+            path.extend(cells);
+            path.push(*goal);
+            path.dedup();
+            if path.len() == 1 {
+                path.push(*goal);
+            }
+            return Some(path);
+        }
+        *expanded += 1;
+        let (ri, ci) = (r as isize, c as isize);
+        for (dr, dc) in [
+            (-1, 0),
+            (1, 0),
+            (0, -1),
+            (0, 1),
+            (-1, -1),
+            (-1, 1),
+            (1, -1),
+            (1, 1),
+        ] {
+            let (nr, nc) = (ri + dr, ci + dc);
+            let diagonal = dr != 0 && dc != 0;
+            if !free(nr, nc) || (diagonal && !(free(ri + dr, ci) && free(ri, ci + dc))) {
+                continue;
+            }
+            let j = nr as usize * w + nc as usize;
+            let step = if diagonal {
+                std::f64::consts::SQRT_2
+            } else {
+                1.0
+            };
+            let next = e.g + step;
+            if next < cost[j] {
+                cost[j] = next;
+                parent[j] = i as u32;
+                open.push(Entry {
+                    f: next + octile((nr as usize, nc as usize)),
+                    g: next,
+                    node: j as u32,
+                    parent: i as u32,
+                });
+            }
+        }
+    }
+    None
 }
 
 /// The tangent pass's heuristic weight: greedier passes end sooner but with a looser bound
@@ -731,6 +850,7 @@ impl VisibilityGraph {
                 return LtaSolution {
                     solution: s,
                     corners: n - 2,
+                    grid_fallback: false,
                 };
             }
             expanded += 1;
@@ -754,6 +874,7 @@ impl VisibilityGraph {
         LtaSolution {
             solution: s,
             corners: n - 2,
+            grid_fallback: false,
         }
     }
 }

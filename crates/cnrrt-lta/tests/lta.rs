@@ -19,6 +19,21 @@ fn check(
     what: &str,
 ) {
     let (a, b) = (&lta.solution, &full.solution);
+    if lta.grid_fallback {
+        // The corners do not connect the ends: the graph has no path, LTA* the grid's.
+        assert!(
+            !b.is_success(),
+            "{what}: fallback although the graph has a path"
+        );
+        assert!(a.is_success(), "{what}: fallback without a path");
+        assert!(
+            reference::is_valid_path_brute_force(grid, &a.path),
+            "{what}: invalid fallback path"
+        );
+        assert_eq!(a.path.first(), Some(&problem.start), "{what}");
+        assert_eq!(a.path.last(), Some(&problem.goal), "{what}");
+        return;
+    }
     assert_eq!(a.is_success(), b.is_success(), "{what}: success differs");
     if !a.is_success() {
         return;
@@ -130,9 +145,8 @@ fn lta_star_equals_the_full_graph_on_generated_problems() {
                     check(grid, &problem, &lta, &full, &what);
                     let reachable = regions
                         .connected((s.y as usize, s.x as usize), (g.y as usize, g.x as usize));
-                    if !reachable {
-                        assert!(!lta.solution.is_success(), "{what}: path between regions");
-                    }
+                    // Cell centres: reachable exactly when the regions are connected.
+                    assert_eq!(lta.solution.is_success(), reachable, "{what}");
                     problems += 1;
                 }
             }
@@ -167,6 +181,30 @@ fn edge_cases() {
     let p = Problem::new(Point::new(5.0, 2.0), Point::new(15.0, 2.0), sealed.bounds()).unwrap();
     let s = lta_star(&sealed, &p).unwrap();
     assert!(!s.solution.is_success() && s.solution.length.is_infinite());
+    // A bent corridor one cell wide has no convex corner: the grid fallback finds the path.
+    let corridor = OccupancyGrid::from_ascii("#####\n#...#\n###.#\n###.#\n#####").unwrap();
+    assert!(convex_corners(&corridor).is_empty());
+    let p = Problem::new(
+        Point::new(1.0, 1.0),
+        Point::new(3.0, 3.0),
+        corridor.bounds(),
+    )
+    .unwrap();
+    let s = lta_star(&corridor, &p).unwrap();
+    assert!(s.grid_fallback);
+    assert_eq!(
+        s.solution.path,
+        vec![p.start, Point::new(3.0, 1.0), p.goal],
+        "taut through the bend"
+    );
+    assert_eq!(s.solution.length, 4.0);
+    assert!(
+        !VisibilityGraph::new(&corridor, &p)
+            .unwrap()
+            .shortest_path()
+            .solution
+            .is_success()
+    );
     // Start inside an obstacle: a typed error.
     let bad = Problem::new(Point::new(10.0, 2.0), Point::new(15.0, 2.0), b).unwrap();
     assert!(
