@@ -240,7 +240,10 @@ pub fn lta_star(grid: &OccupancyGrid, problem: &Problem) -> Result<LtaSolution, 
 ///
 /// 1. *Tangent pass* (fast, not exact on its own): weighted (`f = g + 1.25h`) and expanding a
 ///    node `c` reached from `u` only toward corners `w` where the turn `u → c → w` wraps
-///    around `c`'s own obstacle cell — the local-tangent rule. Its path gives a bound `U`.
+///    around `c`'s own obstacle cell — the local-tangent rule. It first looks only for paths
+///    shorter than `h(start) + 8`, then `1.15·h(start) + 8`, then any: a budget lets an
+///    expansion skip every block of corners that cannot hold a successor within it. Its path
+///    gives a bound `U`.
 /// 2. *Exact pass*: plain A* over every corner, pushing only entries with `f < U`. The first
 ///    valid pop is optimal (the heuristic is consistent); if nothing beats `U`, the tangent
 ///    pass's path is optimal.
@@ -286,7 +289,14 @@ pub fn lta_star_with_corners(
         buckets: &buckets,
     };
     let mut expanded = 0;
-    let tangent = search.run(TANGENT_WEIGHT, true, f64::INFINITY, &mut expanded);
+    // The tangent pass looks only for paths within a small multiple of the lower bound at
+    // the start (an infinite budget would scan every corner at every expansion), widening
+    // the budget when no path is that short.
+    let tangent = TANGENT_BUDGETS
+        .iter()
+        .map(|k| k * h[START as usize] + 8.0)
+        .chain([f64::INFINITY])
+        .find_map(|budget| search.run(TANGENT_WEIGHT, true, budget, &mut expanded));
     let bound = tangent.as_ref().map_or(f64::INFINITY, |(len, _)| *len);
     let exact = search.run(1.0, false, bound, &mut expanded);
     let mut grid_fallback = false;
@@ -418,6 +428,10 @@ fn grid_path(
 /// for the exact pass; 1.25 gave the least total time on the fixture problems (1.0 to 10
 /// tried, docs/results/README.md).
 const TANGENT_WEIGHT: f64 = 1.25;
+
+/// The tangent pass's budgets before an unlimited one, as multiples of the start's
+/// heuristic (plus 8 cells).
+const TANGENT_BUDGETS: [f64; 2] = [1.0, 1.15];
 
 /// Cells between the probe points of [`Search::certainly_blocked`].
 const PROBE_SPACING: f64 = 4.0;
