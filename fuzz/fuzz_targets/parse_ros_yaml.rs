@@ -1,11 +1,5 @@
-//! ROS `map_server` YAML: an error or metadata whose thresholds classify every pixel.
+//! Fuzz target: `cnrrt_fuzz::checks::parse_ros_yaml` (what it checks is documented there).
 #![no_main]
 use libfuzzer_sys::fuzz_target;
 
-fuzz_target!(|bytes: &[u8]| {
-    if let Ok(info) = cnrrt_grid::io::parse_ros_yaml(bytes) {
-        for pixel in 0..=255u8 {
-            let _ = info.is_occupied(pixel);
-        }
-    }
-});
+fuzz_target!(|bytes: &[u8]| cnrrt_fuzz::checks::parse_ros_yaml(bytes));

@@ -1,11 +1,5 @@
-//! Moving AI `.scen` text: an error or entries that format and parse back to themselves.
+//! Fuzz target: `cnrrt_fuzz::checks::parse_scen` (what it checks is documented there).
 #![no_main]
 use libfuzzer_sys::fuzz_target;
 
-fuzz_target!(|bytes: &[u8]| {
-    if let Ok(entries) = cnrrt_grid::io::parse_scen(bytes) {
-        let text = cnrrt_grid::io::format_scen(&entries);
-        let back = cnrrt_grid::io::parse_scen(text.as_bytes()).expect("own output parses");
-        assert_eq!(back.len(), entries.len());
-    }
-});
+fuzz_target!(|bytes: &[u8]| cnrrt_fuzz::checks::parse_scen(bytes));

@@ -37,6 +37,25 @@ fn a_slice_of_the_sweep_breaks_no_invariant() {
     );
 }
 
+/// Problems of the full sweep that once broke an invariant (LTA* found no path where the
+/// corners did not connect the ends; fixed by its grid fallback): replayed every run.
+const FOUND_BUGS: [usize; 8] = [2662, 3115, 3536, 3728, 3905, 6433, 7390, 8283];
+
+#[test]
+fn the_problems_that_found_bugs_stay_fixed() {
+    let options = StressOptions::default();
+    for i in FOUND_BUGS {
+        let problem = stress_problem(&options, i).expect("the problem generates");
+        let outcome = check_problem(&problem, &PlannerKind::ALL, options.iterations);
+        assert!(outcome.solvable, "problem {i}");
+        assert!(
+            outcome.violations.is_empty(),
+            "problem {i}: {:?}",
+            outcome.violations
+        );
+    }
+}
+
 #[test]
 fn the_grid_search_follows_the_segment_rule() {
     // Free cells touching only at a lattice corner are not joined (the diagonal touches both
