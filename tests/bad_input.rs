@@ -249,7 +249,9 @@ fn every_bad_model_is_a_typed_error_naming_the_file() {
     ];
     let absent = dir.join("absent.onnx");
     let e = cnrrt::load_predictor(Some(&absent)).unwrap_err();
-    assert!(matches!(&e, PlanError::ModelNotFound(looked) if looked == &[absent.clone()]));
+    assert!(
+        matches!(&e, PlanError::ModelNotFound(looked) if looked == std::slice::from_ref(&absent))
+    );
     assert!(e.to_string().contains("absent.onnx"), "{e}");
     let e = cnrrt::load_predictor(Some(&dir)).unwrap_err();
     assert!(e.to_string().contains(dir.to_str().unwrap()), "{e}");

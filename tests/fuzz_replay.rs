@@ -31,7 +31,8 @@ fn inputs(target: &str) -> Vec<(String, Vec<u8>)> {
 
 #[test]
 fn every_committed_fuzz_input_passes_its_target_s_checks() {
-    let targets: [(&str, fn(&[u8])); 5] = [
+    type Check = fn(&[u8]);
+    let targets: [(&str, Check); 5] = [
         ("parse_image", checks::parse_image),
         ("parse_movingai_map", checks::parse_movingai_map),
         ("parse_scen", checks::parse_scen),

@@ -315,7 +315,7 @@ pub fn check_problem(
         if kind == PlannerKind::LtaStar && success != solvable {
             violations.push(format!("LTA*: success {success} but solvable {solvable}"));
         }
-        if problem.index % 10 == 0 {
+        if problem.index.is_multiple_of(10) {
             match run(kind) {
                 Ok(again) if again.path == s.path && again.iterations == s.iterations => {}
                 _ => violations.push(format!("{kind}: not reproducible with seed {seed}")),
