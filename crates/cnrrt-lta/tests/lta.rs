@@ -103,7 +103,7 @@ fn lta_star_equals_the_full_graph_on_generated_problems() {
     let mut problems = 0;
     for density in Density::ALL {
         for margin in [0.0, 1.0, 2.0] {
-            for seed in 0..12u64 {
+            for seed in 0..24u64 {
                 let opts = GeneratorOptions {
                     width: 96,
                     height: 96,
@@ -152,7 +152,7 @@ fn lta_star_equals_the_full_graph_on_generated_problems() {
             }
         }
     }
-    assert!(problems >= 1500, "only {problems} problems");
+    assert!(problems >= 3000, "only {problems} problems");
 }
 
 #[test]
