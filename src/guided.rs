@@ -138,10 +138,14 @@ pub fn plan_with_prediction(
         rest.extend(dropped);
         Ok(partition_points(kept, rest, problem))
     };
+    let path_region = (kind == PlannerKind::ConvexNeuralRrtStar
+        && options.sampler.rescue_region == crate::RescueRegion::PathRegion)
+        .then(|| prediction.mask(MaskKind::Path, options.threshold));
     let mut solution = plan_inner(
         kind,
         query,
         Some(&mask),
+        path_region.as_ref().or(Some(&mask)),
         &options.sampler,
         config,
         seed,

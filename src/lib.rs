@@ -29,7 +29,9 @@ pub use guided::{
     DEFAULT_CORNER_RADIUS, GuidedOptions, MaskKind, Noise, Prediction, Predictor, dilate_mask,
     load_predictor, plan_guided, plan_with_prediction, predict as predict_regions, region_of,
 };
-pub use planners::{PlanError, PlannerKind, Query, SamplerOptions, plan, plan_with_options};
+pub use planners::{
+    PlanError, PlannerKind, Query, RescueRegion, SamplerOptions, plan, plan_with_options,
+};
 
 /// The README's Rust examples, compiled and run as doctests so the README stays true.
 #[cfg(doctest)]

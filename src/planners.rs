@@ -246,8 +246,42 @@ pub struct SamplerOptions {
     /// Convex-Neural RRT*: iterations without a path after which uniform samples are mixed
     /// in ([`cnrrt_core::Rescue`]); `None` samples corners only, as the paper.
     pub rescue_after: Option<usize>,
-    /// Convex-Neural RRT*: share of uniform samples once the rescue is on.
+    /// Convex-Neural RRT*: share of rescue samples once the rescue is on.
     pub rescue_share: f64,
+    /// Convex-Neural RRT*: what the rescue samples.
+    pub rescue_region: RescueRegion,
+}
+
+/// What Convex-Neural RRT*'s rescue ([`SamplerOptions::rescue_after`]) draws from.
+///
+/// ```
+/// use cnrrt::{RescueRegion, SamplerOptions};
+/// assert_eq!(SamplerOptions::default().rescue_region, RescueRegion::Uniform);
+/// assert_eq!("path-region".parse::<RescueRegion>().unwrap(), RescueRegion::PathRegion);
+/// assert!("sideways".parse::<RescueRegion>().is_err());
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum RescueRegion {
+    /// Uniformly over the map: RRT*'s own sampling.
+    #[default]
+    Uniform,
+    /// Neural RRT*'s sampler (`neural_alpha` from the region, the rest uniform) on the
+    /// predicted path region: [`crate::plan_with_prediction`] takes the model's path channel,
+    /// which the same inference already computed; [`plan_with_options`] takes the mask given.
+    PathRegion,
+}
+
+impl FromStr for RescueRegion {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "uniform" => Ok(RescueRegion::Uniform),
+            "path-region" => Ok(RescueRegion::PathRegion),
+            _ => Err(format!(
+                "unknown rescue region {s:?}; expected uniform or path-region"
+            )),
+        }
+    }
 }
 
 impl Default for SamplerOptions {
@@ -259,6 +293,7 @@ impl Default for SamplerOptions {
             alpha_pred: 0.5,
             rescue_after: None,
             rescue_share: 0.5,
+            rescue_region: RescueRegion::Uniform,
         }
     }
 }
@@ -311,19 +346,29 @@ pub fn plan_with_options(
     config: &RrtStarConfig,
     seed: u64,
 ) -> Result<Solution, PlanError> {
-    plan_inner(kind, query, prediction, options, config, seed, &|parts| {
-        Ok(parts)
-    })
+    plan_inner(
+        kind,
+        query,
+        prediction,
+        prediction,
+        options,
+        config,
+        seed,
+        &|parts| Ok(parts),
+    )
 }
 
 /// Turns the partition made from the predicted mask into the one the sampler uses (the
 /// identity, or the noise of the robustness experiment).
 pub(crate) type Perturb<'a> = dyn Fn(CornerPartition) -> Result<CornerPartition, PlanError> + 'a;
 
+/// `rescue_mask` is the region [`RescueRegion::PathRegion`] samples.
+#[allow(clippy::too_many_arguments)]
 pub(crate) fn plan_inner(
     kind: PlannerKind,
     query: &Query,
     prediction: Option<&Mask>,
+    rescue_mask: Option<&Mask>,
     options: &SamplerOptions,
     config: &RrtStarConfig,
     seed: u64,
@@ -380,12 +425,18 @@ pub(crate) fn plan_inner(
                 options.alpha_explore,
                 options.alpha_pred,
             )?;
-            match options.rescue_after {
-                Some(after) => {
+            match (options.rescue_after, options.rescue_region) {
+                (Some(after), RescueRegion::Uniform) => {
                     let rescued = Rescue::new(sampler, Uniform, after, options.rescue_share)?;
                     planner.plan(&query.problem, grid, &rescued, seed)?
                 }
-                None => planner.plan(&query.problem, grid, &sampler, seed)?,
+                (Some(after), RescueRegion::PathRegion) => {
+                    let region = rescue_mask.ok_or(PlanError::MissingPrediction(kind))?;
+                    let fallback = Neural::new(predicted_points(region)?, options.neural_alpha)?;
+                    let rescued = Rescue::new(sampler, fallback, after, options.rescue_share)?;
+                    planner.plan(&query.problem, grid, &rescued, seed)?
+                }
+                (None, _) => planner.plan(&query.problem, grid, &sampler, seed)?,
             }
         }
         PlannerKind::LtaStar => cnrrt_lta::lta_star(grid, &query.problem)?.solution,

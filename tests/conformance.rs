@@ -216,3 +216,46 @@ fn planners_are_send_and_sync_and_plan_identically_from_several_threads() {
         }
     });
 }
+
+/// With the path-region rescue on from the first iteration, all of it and `neural_alpha` 1,
+/// every sample before the first path is a cell of the region (or the goal, by the goal
+/// bias): the tree stays inside the band holding start and goal. The uniform rescue, with
+/// the same seed, leaves it.
+#[test]
+fn the_path_region_rescue_samples_the_region_it_is_given() {
+    use cnrrt::{RescueRegion, SamplerOptions, plan_with_options};
+    let raw = OccupancyGrid::from_fn(80, 60, |r, c| {
+        (20..60).contains(&c) && (10..25).contains(&r)
+    })
+    .unwrap();
+    let q = Query::new(raw, 1.0, Point::new(5.0, 40.0), Point::new(75.0, 40.0)).unwrap();
+    let band = Mask::from_fn(80, 60, |r, _| (38..43).contains(&r)).unwrap();
+    let kind = PlannerKind::ConvexNeuralRrtStar;
+    let mut config = kind.paper_config();
+    config.stop_at_first_solution = true;
+    config.record_tree = true;
+    let tree_rows = |region| {
+        let options = SamplerOptions {
+            rescue_after: Some(0),
+            rescue_share: 1.0,
+            neural_alpha: 1.0,
+            rescue_region: region,
+            ..SamplerOptions::default()
+        };
+        let s = plan_with_options(kind, &q, Some(&band), &options, &config, 3).unwrap();
+        assert!(s.is_success());
+        assert!(reference::is_valid_path_brute_force(&q.planning, &s.path));
+        let ys: Vec<f64> = s.tree.iter().flat_map(|[a, b]| [a.y, b.y]).collect();
+        (
+            ys.iter().cloned().fold(f64::INFINITY, f64::min),
+            ys.iter().cloned().fold(f64::NEG_INFINITY, f64::max),
+        )
+    };
+    let (lo, hi) = tree_rows(RescueRegion::PathRegion);
+    assert!(lo >= 38.0 && hi <= 42.0, "tree rows {lo}..{hi}");
+    let (lo, hi) = tree_rows(RescueRegion::Uniform);
+    assert!(
+        lo < 38.0 || hi > 42.0,
+        "uniform samples stayed in the band: {lo}..{hi}"
+    );
+}

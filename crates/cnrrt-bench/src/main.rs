@@ -44,9 +44,12 @@ enum Command {
         /// Convex-Neural RRT*: mix in uniform samples after this many iterations without a path.
         #[arg(long)]
         rescue_after: Option<usize>,
-        /// Convex-Neural RRT*: the share of uniform samples once rescued.
+        /// Convex-Neural RRT*: the share of rescue samples once rescued.
         #[arg(long, default_value_t = 0.5)]
         rescue_share: f64,
+        /// Convex-Neural RRT*: what the rescue samples (uniform or path-region).
+        #[arg(long, default_value = "uniform")]
+        rescue_region: cnrrt::RescueRegion,
         /// Convex-Neural RRT*'s alpha_pred.
         #[arg(long, default_value_t = 0.5)]
         alpha_pred: f64,
@@ -177,12 +180,14 @@ fn execute(cli: Cli) -> Result<(), Box<dyn std::error::Error>> {
             shortcut,
             rescue_after,
             rescue_share,
+            rescue_region,
             alpha_pred,
             alpha_explore,
         } => {
             let sampler = cnrrt::SamplerOptions {
                 rescue_after,
                 rescue_share,
+                rescue_region,
                 alpha_pred,
                 alpha_explore,
                 ..cnrrt::SamplerOptions::default()
@@ -417,8 +422,12 @@ fn quality(
         sampler.alpha_explore,
         if shortcut { " --shortcut" } else { "" },
         sampler.rescue_after.map_or(String::new(), |a| format!(
-            " --rescue-after {a} --rescue-share {}",
-            sampler.rescue_share
+            " --rescue-after {a} --rescue-share {}{}",
+            sampler.rescue_share,
+            match sampler.rescue_region {
+                cnrrt::RescueRegion::Uniform => "",
+                cnrrt::RescueRegion::PathRegion => " --rescue-region path-region",
+            }
         ))
     );
     writeln!(

@@ -156,6 +156,10 @@ enum Command {
         /// path (off in the paper; docs/decisions.md).
         #[arg(long)]
         rescue_after: Option<usize>,
+        /// Convex-Neural RRT*: what the rescue samples, uniform (default) or path-region (the
+        /// model's predicted path region, or the --mask given).
+        #[arg(long)]
+        rescue_region: Option<cnrrt::RescueRegion>,
         /// Also draw the plan (obstacles, margin, corners, prediction, hull, tree, path):
         /// SVG, or PNG when the file name ends in .png.
         #[arg(long)]
@@ -411,6 +415,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
             alpha_explore,
             alpha_pred,
             rescue_after,
+            rescue_region,
             svg,
             json,
         } => {
@@ -433,6 +438,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 alpha_explore: alpha_explore.unwrap_or(defaults.alpha_explore),
                 alpha_pred: alpha_pred.unwrap_or(defaults.alpha_pred),
                 rescue_after,
+                rescue_region: rescue_region.unwrap_or_default(),
                 ..defaults
             };
             let guidance = Guidance {

@@ -352,6 +352,10 @@ fn bad_parameters_are_one_line_naming_the_parameter() {
         (&["--alpha-pred", "NaN"], &["alpha_pred = NaN"]),
         (&["--neural-alpha", "-1"], &["neural_alpha = -1", "[0, 1]"]),
         (&["--seed", "x"], &["--seed", "x"]),
+        (
+            &["--rescue-region", "sideways"],
+            &["sideways", "expected uniform or path-region"],
+        ),
     ];
     for (extra, needles) in cases {
         for planner in ["rrt-star", "convex-neural-rrt-star", "lta-star"] {
