@@ -145,7 +145,7 @@ pub fn plan_with_prediction(
         kind,
         query,
         Some(&mask),
-        path_region.as_ref().or(Some(&mask)),
+        path_region.as_ref(),
         &options.sampler,
         config,
         seed,

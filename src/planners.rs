@@ -243,8 +243,9 @@ pub struct SamplerOptions {
     pub alpha_explore: f64,
     /// Convex-Neural RRT*: inside the hull, probability of a predicted corner (0.5).
     pub alpha_pred: f64,
-    /// Convex-Neural RRT*: iterations without a path after which uniform samples are mixed
-    /// in ([`cnrrt_core::Rescue`]); `None` samples corners only, as the paper.
+    /// Convex-Neural RRT*: iterations without a path after which rescue samples (from
+    /// [`SamplerOptions::rescue_region`]) are mixed in ([`cnrrt_core::Rescue`]); `None`
+    /// samples corners only, as the paper.
     pub rescue_after: Option<usize>,
     /// Convex-Neural RRT*: share of rescue samples once the rescue is on.
     pub rescue_share: f64,
@@ -350,7 +351,7 @@ pub fn plan_with_options(
         kind,
         query,
         prediction,
-        prediction,
+        None,
         options,
         config,
         seed,
@@ -362,13 +363,13 @@ pub fn plan_with_options(
 /// identity, or the noise of the robustness experiment).
 pub(crate) type Perturb<'a> = dyn Fn(CornerPartition) -> Result<CornerPartition, PlanError> + 'a;
 
-/// `rescue_mask` is the region [`RescueRegion::PathRegion`] samples.
+/// `path_region` is what [`RescueRegion::PathRegion`] samples; without one, `prediction`.
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn plan_inner(
     kind: PlannerKind,
     query: &Query,
     prediction: Option<&Mask>,
-    rescue_mask: Option<&Mask>,
+    path_region: Option<&Mask>,
     options: &SamplerOptions,
     config: &RrtStarConfig,
     seed: u64,
@@ -431,7 +432,7 @@ pub(crate) fn plan_inner(
                     planner.plan(&query.problem, grid, &rescued, seed)?
                 }
                 (Some(after), RescueRegion::PathRegion) => {
-                    let region = rescue_mask.ok_or(PlanError::MissingPrediction(kind))?;
+                    let region = path_region.unwrap_or(mask);
                     let fallback = Neural::new(predicted_points(region)?, options.neural_alpha)?;
                     let rescued = Rescue::new(sampler, fallback, after, options.rescue_share)?;
                     planner.plan(&query.problem, grid, &rescued, seed)?

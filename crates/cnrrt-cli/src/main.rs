@@ -152,8 +152,8 @@ enum Command {
         /// Convex-Neural RRT*: inside the hull, probability of a predicted corner (paper: 0.5).
         #[arg(long, allow_negative_numbers = true)]
         alpha_pred: Option<f64>,
-        /// Convex-Neural RRT*: mix in uniform samples after this many iterations without a
-        /// path (off in the paper; docs/decisions.md).
+        /// Convex-Neural RRT*: mix in rescue samples (see --rescue-region) after this many
+        /// iterations without a path (off in the paper; docs/decisions.md).
         #[arg(long)]
         rescue_after: Option<usize>,
         /// Convex-Neural RRT*: what the rescue samples, uniform (default) or path-region (the
@@ -200,8 +200,6 @@ impl<E: std::fmt::Display> From<E> for Failure {
     }
 }
 
-/// Plans with a given mask, or (for the learned planners without one) with the shipped model;
-/// returns the solution and the mask the planner followed (for the picture).
 /// Where a learned planner's prediction comes from, and its sampling probabilities.
 struct Guidance<'a> {
     mask: Option<PathBuf>,
@@ -209,6 +207,8 @@ struct Guidance<'a> {
     sampler: SamplerOptions,
 }
 
+/// Plans with a given mask, or (for the learned planners without one) with the shipped model;
+/// returns the solution and the mask the planner followed (for the picture).
 fn plan_query(
     planner: PlannerKind,
     query: &Query,

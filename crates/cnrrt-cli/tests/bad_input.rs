@@ -3,43 +3,12 @@
 //! was wrong, and nothing panics; an unreachable goal is a clean `success: false` within the
 //! iteration budget for every planner. (The same list through the library API is the facade's
 //! `tests/bad_input.rs`.)
+mod common;
+use common::{assert_fails, cnrrt, scratch};
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-fn cnrrt(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_cnrrt"))
-        .args(args)
-        .output()
-        .expect("the cnrrt binary runs")
-}
-
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("cnrrt-bad-{}-{name}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
 
 fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
-
-/// Non-zero exit, exactly one line on stderr containing every needle, nothing on stdout,
-/// no panic.
-#[track_caller]
-fn assert_fails(out: &Output, needles: &[&str]) {
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    assert!(!out.status.success(), "expected failure, stderr: {stderr}");
-    assert_eq!(stderr.lines().count(), 1, "one line expected: {stderr:?}");
-    assert!(stderr.starts_with("error: "), "{stderr:?}");
-    for needle in needles {
-        assert!(stderr.contains(needle), "{needle:?} not in {stderr:?}");
-    }
-    assert!(!stderr.contains("panicked"), "{stderr}");
-    assert!(
-        out.stdout.is_empty(),
-        "{}",
-        String::from_utf8_lossy(&out.stdout)
-    );
 }
 
 fn save_mask(mask: &cnrrt_grid::Mask, file: &Path) {

@@ -2,32 +2,12 @@
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
-fn cnrrt(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_cnrrt"))
-        .args(args)
-        .output()
-        .expect("the cnrrt binary runs")
-}
+mod common;
+use common::{assert_fails, cnrrt, scratch};
 
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("cnrrt-cli-{}-{name}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
-/// Asserts the SPEC error contract: non-zero exit, exactly one non-empty line on stderr that
-/// contains `needle`, nothing on stdout, and no panic.
+#[track_caller]
 fn assert_one_line_error(out: &Output, needle: &str) {
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    assert!(!out.status.success(), "expected failure, stderr: {stderr}");
-    assert_eq!(
-        stderr.lines().count(),
-        1,
-        "one line expected, got: {stderr:?}"
-    );
-    assert!(stderr.contains(needle), "{needle:?} not in {stderr:?}");
-    assert!(!stderr.contains("panicked"), "{stderr}");
-    assert!(out.stdout.is_empty());
+    assert_fails(out, &[needle]);
 }
 
 /// A JSON `[[x, y], ...]` array as points.
@@ -110,33 +90,9 @@ fn inflate_writes_the_inflated_grid() {
 }
 
 #[test]
-fn bad_input_is_one_line_and_non_zero() {
+/// Bad map files: `tests/bad_input.rs`. Here, the other commands' arguments.
+fn bad_arguments_to_info_and_inflate_are_one_line() {
     let dir = scratch("errors");
-    let missing = dir.join("nope.png");
-    assert_one_line_error(
-        &cnrrt(&["info", "--map", missing.to_str().unwrap()]),
-        "nope.png",
-    );
-
-    let empty = dir.join("empty.png");
-    std::fs::write(&empty, b"").unwrap();
-    assert_one_line_error(
-        &cnrrt(&["info", "--map", empty.to_str().unwrap()]),
-        "empty.png",
-    );
-
-    let garbage = dir.join("garbage.map");
-    std::fs::write(&garbage, b"type octile\nheight 2\nwidth 2\nmap\n..\n").unwrap();
-    assert_one_line_error(
-        &cnrrt(&["info", "--map", garbage.to_str().unwrap()]),
-        "garbage.map",
-    );
-
-    assert_one_line_error(
-        &cnrrt(&["info", "--map", dir.to_str().unwrap()]),
-        dir.file_name().unwrap().to_str().unwrap(),
-    );
-
     let map = write_ascii_map(&dir);
     let map = map.to_str().unwrap();
     assert_one_line_error(
@@ -363,7 +319,7 @@ fn plan_prints_the_spec_json_and_is_reproducible() {
 }
 
 #[test]
-fn plan_failures_and_bad_arguments() {
+fn plan_reports_an_unreachable_goal_and_needs_tract_for_the_model() {
     let dir = scratch("plan");
     // A wall splits the map: the goal is unreachable, success is false and the exit is 0.
     let grid = cnrrt_grid::OccupancyGrid::from_fn(40, 20, |_, c| c == 20).unwrap();
@@ -396,36 +352,7 @@ fn plan_failures_and_bad_arguments() {
     assert_eq!(v["path"], serde_json::json!([]));
     assert_eq!(v["iterations"], 300);
 
-    let base = [
-        "plan",
-        "--map",
-        map,
-        "--planner",
-        "rrt-star",
-        "--margin",
-        "0",
-    ];
-    let with = |extra: &[&str]| {
-        let mut args = base.to_vec();
-        args.extend_from_slice(extra);
-        cnrrt(&args)
-    };
-    assert_one_line_error(&with(&["--start", "20,10", "--goal", "36,10"]), "start");
-    assert_one_line_error(&with(&["--start", "3,10", "--goal", "99,10"]), "goal");
-    assert_one_line_error(&with(&["--start", "NaN,1", "--goal", "36,10"]), "NaN");
-    assert_one_line_error(&with(&["--start", "3", "--goal", "36,10"]), "X,Y");
-    assert_one_line_error(
-        &with(&["--start", "3,10", "--goal", "36,10", "--step", "0"]),
-        "step",
-    );
-    assert_one_line_error(
-        &with(&["--start", "3,10", "--goal", "36,10", "--radius", "-1"]),
-        "radius",
-    );
-    assert_one_line_error(
-        &with(&["--start", "3,10", "--goal", "36,10", "--iterations", "0"]),
-        "iterations",
-    );
+    // The bad problems and parameters: tests/bad_input.rs.
     let out = cnrrt(&[
         "plan",
         "--map",
@@ -711,34 +638,4 @@ fn learned_planners_run_the_shipped_model_without_a_mask() {
     ]);
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert!(v["inference_s"].is_null());
-}
-
-#[cfg(feature = "neural")]
-#[test]
-fn a_bad_model_is_one_line_naming_it() {
-    let map = fixture("hard/map1.png");
-    let dir = scratch("badmodel");
-    let garbage = dir.join("garbage.onnx");
-    std::fs::write(&garbage, b"not a model").unwrap();
-    let base = [
-        "plan",
-        "--map",
-        map.as_str(),
-        "--start",
-        "82,26",
-        "--goal",
-        "206,116",
-        "--planner",
-        "convex-neural-rrt-star",
-        "--model",
-    ];
-    let missing = dir.join("missing.onnx");
-    let mut args = base.to_vec();
-    let m = missing.to_string_lossy().into_owned();
-    args.push(&m);
-    assert_one_line_error(&cnrrt(&args), "missing.onnx");
-    let mut args = base.to_vec();
-    let g = garbage.to_string_lossy().into_owned();
-    args.push(&g);
-    assert_one_line_error(&cnrrt(&args), "garbage.onnx");
 }
