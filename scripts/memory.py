@@ -64,7 +64,7 @@ def peak_kib(args):
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("--data", default=str(ROOT.parent / "shared/data/movingai"))
+    ap.add_argument("--data", default=str(ROOT / "fixtures/movingai"))
     ap.add_argument("--out", default=str(ROOT / "docs/results/memory.md"))
     a = ap.parse_args()
     work = ROOT / "target/memory"

@@ -24,6 +24,7 @@ mod guided;
 pub mod models;
 pub mod picture;
 mod planners;
+mod profile;
 #[cfg(feature = "neural")]
 pub use guided::{
     DEFAULT_CORNER_RADIUS, GuidedOptions, MaskKind, Noise, Prediction, Predictor, dilate_mask,
@@ -32,6 +33,7 @@ pub use guided::{
 pub use planners::{
     PlanError, PlannerKind, Query, RescueRegion, SamplerOptions, plan, plan_with_options,
 };
+pub use profile::{PracticalSettings, Profile, REFERENCE_DIAGONAL};
 
 /// The README's Rust examples, compiled and run as doctests so the README stays true.
 #[cfg(doctest)]

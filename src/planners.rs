@@ -1,8 +1,9 @@
 //! One call from a map to a path: pick a planner by name, give it the query (and, for the
 //! learned planners, a predicted region), get the common [`Solution`].
 use crate::core::{
-    ConfigError, ConvexHybrid, CornerSets, Informed, Neural, NeuralInformed, Point, Problem,
-    ProblemError, Rescue, RrtStar, RrtStarConfig, Solution, Uniform, Validity,
+    ConfigError, ConvexHybrid, CornerSets, Informed, Jitter, Mixture, Neural, NeuralInformed,
+    Point, Problem, ProblemError, Rescue, RrtStar, RrtStarConfig, Sampler, Solution, Uniform,
+    Validity,
 };
 use crate::corners::{CornerPartition, convex_corners, partition_corners};
 use crate::grid::{GridError, Mask, OccupancyGrid};
@@ -91,6 +92,9 @@ impl FromStr for PlannerKind {
 #[derive(Debug, Clone, thiserror::Error)]
 #[non_exhaustive]
 pub enum PlanError {
+    /// No profile has this name.
+    #[error("unknown profile {0:?}; expected paper or practical")]
+    UnknownProfile(String),
     /// No planner has this name.
     #[error(
         "unknown planner {0:?}; expected one of rrt-star, informed-rrt-star, neural-rrt-star, neural-informed-rrt-star, convex-neural-rrt-star, lta-star"
@@ -251,6 +255,12 @@ pub struct SamplerOptions {
     pub rescue_share: f64,
     /// Convex-Neural RRT*: what the rescue samples.
     pub rescue_region: RescueRegion,
+    /// Convex-Neural RRT*: probability of a uniform sample instead of a corner (0 in the
+    /// paper; the practical profile's completeness share).
+    pub uniform_share: f64,
+    /// Convex-Neural RRT*: a drawn corner is moved by a uniform offset in a disc of this
+    /// radius, in cells ([`cnrrt_core::Jitter`]; 0 in the paper).
+    pub corner_jitter: f64,
 }
 
 /// What Convex-Neural RRT*'s rescue ([`SamplerOptions::rescue_after`]) draws from.
@@ -295,6 +305,8 @@ impl Default for SamplerOptions {
             rescue_after: None,
             rescue_share: 0.5,
             rescue_region: RescueRegion::Uniform,
+            uniform_share: 0.0,
+            corner_jitter: 0.0,
         }
     }
 }
@@ -315,10 +327,17 @@ impl SamplerOptions {
             ("alpha_explore", self.alpha_explore),
             ("alpha_pred", self.alpha_pred),
             ("rescue_share", self.rescue_share),
+            ("uniform_share", self.uniform_share),
         ] {
             if !(0.0..=1.0).contains(&value) {
                 return Err(ConfigError::Probability { name, value });
             }
+        }
+        if !(self.corner_jitter.is_finite() && self.corner_jitter >= 0.0) {
+            return Err(ConfigError::NonNegative {
+                name: "corner_jitter",
+                value: self.corner_jitter,
+            });
         }
         Ok(())
     }
@@ -421,11 +440,20 @@ pub(crate) fn plan_inner(
                 |c| mask.get(c.row, c.col) == Some(true),
                 &query.problem,
             );
-            let sampler = ConvexHybrid::new(
+            let hybrid = ConvexHybrid::new(
                 CornerSets::from(perturb(parts)?),
                 options.alpha_explore,
                 options.alpha_pred,
             )?;
+            // The paper's sampler is used bare, so its random stream (and every paper
+            // figure) is unchanged when the practical ingredients are off.
+            let mut sampler: Box<dyn Sampler + '_> = Box::new(hybrid);
+            if options.corner_jitter > 0.0 {
+                sampler = Box::new(Jitter::new(sampler, options.corner_jitter)?);
+            }
+            if options.uniform_share > 0.0 {
+                sampler = Box::new(Mixture::new(Uniform, sampler, options.uniform_share)?);
+            }
             match (options.rescue_after, options.rescue_region) {
                 (Some(after), RescueRegion::Uniform) => {
                     let rescued = Rescue::new(sampler, Uniform, after, options.rescue_share)?;

@@ -6,7 +6,7 @@ use clap::{Parser, Subcommand};
 use cnrrt::PlannerKind;
 use cnrrt_bench::{
     DENSITIES, PAPER_PLANNERS, Protocol, Run, SAMPLING_PLANNERS, Stat, density_name,
-    fixture_problems, run, summarise,
+    fixture_problems, progress_bar, provenance, run, summarise,
 };
 use std::fmt::Write as _;
 use std::path::PathBuf;
@@ -119,7 +119,7 @@ enum Command {
     /// (scaling.md, scaling-time.svg).
     Scaling {
         /// Folder with Berlin_0_{256,512,1024}.map and their .scen files.
-        #[arg(long, default_value = "../shared/data/movingai")]
+        #[arg(long, default_value = "fixtures/movingai")]
         data: PathBuf,
         /// Queries per map (the longest of the .scen file, evenly spread over its last buckets).
         #[arg(long, default_value_t = 10)]
@@ -127,6 +127,46 @@ enum Command {
         /// Seeds per planner and query.
         #[arg(long, default_value_t = 3)]
         seeds: u64,
+        /// Guidance model (default: the facade's lookup).
+        #[arg(long)]
+        model: Option<PathBuf>,
+        /// Output folder.
+        #[arg(long, default_value = "docs/results")]
+        out: PathBuf,
+    },
+    /// Both profiles of the sampling planners over the fixtures, the map families and the
+    /// Moving AI street maps, against LTA* (practical.md and practical.json; with --ablate
+    /// also practical-ablation.md).
+    Reliability {
+        /// `eval` (the committed sets: the figures to report) or `tune` (generated from seeds
+        /// of their own: for choosing settings).
+        #[arg(long, default_value = "eval")]
+        collection: String,
+        /// Seeds per variant and problem.
+        #[arg(long, default_value_t = 10)]
+        seeds: u64,
+        /// Maps per generated set (tune only; eval uses the committed files).
+        #[arg(long, default_value_t = 20)]
+        maps: usize,
+        /// Queries per Moving AI map size.
+        #[arg(long, default_value_t = 10)]
+        movingai_queries: usize,
+        /// Only sets whose name contains this (e.g. `movingai`, `fixtures`, `maze`).
+        #[arg(long)]
+        only: Option<String>,
+        /// Planners (comma-separated names).
+        #[arg(long, default_value = "rrt-star,neural-rrt-star,neural-informed-rrt-star,convex-neural-rrt-star", value_delimiter = ',')]
+        planners: Vec<PlannerKind>,
+        /// Profiles (comma-separated: paper, practical).
+        #[arg(long, default_value = "paper,practical", value_delimiter = ',')]
+        profiles: Vec<cnrrt::Profile>,
+        /// Also run Convex-Neural RRT*'s practical profile with each ingredient switched off.
+        #[arg(long)]
+        ablate: bool,
+        /// Practical numbers to change, `name=value` (names of `cnrrt::PracticalSettings`),
+        /// for tuning.
+        #[arg(long = "practical", value_delimiter = ',')]
+        practical: Vec<String>,
         /// Guidance model (default: the facade's lookup).
         #[arg(long)]
         model: Option<PathBuf>,
@@ -215,6 +255,33 @@ fn execute(cli: Cli) -> Result<(), Box<dyn std::error::Error>> {
             model,
             out,
         } => scaling(data, queries, seeds, model, out),
+        Command::Reliability {
+            collection,
+            seeds,
+            maps,
+            movingai_queries,
+            only,
+            planners,
+            profiles,
+            ablate,
+            practical,
+            model,
+            out,
+        } => cnrrt_bench::reliability_report::reliability(
+            cnrrt_bench::reliability_report::ReliabilityArgs {
+                collection,
+                seeds,
+                maps,
+                movingai_queries,
+                only,
+                planners,
+                profiles,
+                ablate,
+                practical,
+                model,
+                out,
+            },
+        ),
         Command::Stress {
             problems,
             first_seed,
@@ -236,9 +303,9 @@ fn stress(
     options: cnrrt_bench::stress::StressOptions,
     out: PathBuf,
 ) -> Result<(), Box<dyn std::error::Error>> {
-    use cnrrt_bench::stress::{StressOutcome, check_problem, stress_problem};
+    use cnrrt_bench::stress::{StressOutcome, check_problem, stress_problem, stress_variants};
     use rayon::prelude::*;
-    let planners = PlannerKind::ALL;
+    let planners = stress_variants();
     let started = std::time::Instant::now();
     let bar = progress_bar(options.problems);
     let outcomes: Vec<Option<StressOutcome>> = (0..options.problems)
@@ -283,8 +350,8 @@ fn stress(
          (`crates/cnrrt-bench/tests/stress.rs`).\n\n",
     );
     md.push_str("| density | margin | problems | solvable (grid search) |");
-    for k in planners {
-        md.push_str(&format!(" {k} |"));
+    for (k, profile) in &planners {
+        md.push_str(&format!(" {k} ({profile}) |"));
     }
     md.push_str("\n|---|---|---|---|");
     md.push_str(&"---|".repeat(planners.len()));
@@ -301,7 +368,7 @@ fn stress(
                 density_name(density),
                 rows.len()
             ));
-            for k in planners {
+            for &k in &planners {
                 let n = rows
                     .iter()
                     .filter(|o| o.solved.iter().any(|&(p, ok)| p == k && ok))
@@ -312,6 +379,21 @@ fn stress(
         }
     }
     md.push_str("\nPlanner columns: problems on which the planner returned a (checked) path.\n\n");
+    let solvable_total = outcomes.iter().filter(|o| o.solvable).count();
+    md.push_str("| planner (profile) | solved / solvable | share |\n|---|---|---|\n");
+    for &k in &planners {
+        let n = outcomes
+            .iter()
+            .filter(|o| o.solvable && o.solved.iter().any(|&(p, ok)| p == k && ok))
+            .count();
+        md.push_str(&format!(
+            "| {} ({}) | {n} / {solvable_total} | {:.2}% |\n",
+            k.0,
+            k.1,
+            100.0 * n as f64 / solvable_total.max(1) as f64
+        ));
+    }
+    md.push('\n');
     md.push_str("| endpoints | problems | solvable |\n|---|---|---|\n");
     for kind in cnrrt_bench::stress::ENDPOINTS {
         let rows: Vec<&StressOutcome> = outcomes.iter().filter(|o| o.endpoints == kind).collect();
@@ -341,38 +423,6 @@ fn stress(
     } else {
         Err(format!("{} broken invariants; see stress.md", violations.len()).into())
     }
-}
-
-/// The machine and commit a table was made on.
-fn provenance() -> String {
-    let cpu = std::fs::read_to_string("/proc/cpuinfo")
-        .ok()
-        .and_then(|t| {
-            t.lines()
-                .find(|l| l.starts_with("model name"))
-                .and_then(|l| l.split(':').nth(1))
-                .map(|s| s.trim().to_string())
-        })
-        .unwrap_or_else(|| "unknown CPU".into());
-    let cores = std::thread::available_parallelism().map_or(0, |n| n.get());
-    let commit = std::process::Command::new("git")
-        .args(["rev-parse", "--short", "HEAD"])
-        .output()
-        .ok()
-        .filter(|o| o.status.success())
-        .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string())
-        .unwrap_or_else(|| "unknown".into());
-    format!("{cpu}, {cores} cores; commit {commit}; release build; runs one at a time")
-}
-
-fn progress_bar(total: usize) -> indicatif::ProgressBar {
-    let bar = indicatif::ProgressBar::new(total as u64);
-    if let Ok(style) = indicatif::ProgressStyle::with_template(
-        "{elapsed_precise} [{bar:40}] {pos}/{len} runs ({eta} left)",
-    ) {
-        bar.set_style(style.progress_chars("=> "));
-    }
-    bar
 }
 
 fn quality(
@@ -1077,7 +1127,7 @@ fn scaling(
     )?;
     writeln!(
         md,
-        "Regenerate: `cargo run --release -p cnrrt-bench -- scaling --queries {queries} --seeds {seeds}` (needs `{}`).\n",
+        "Regenerate: `cargo run --release -p cnrrt-bench -- scaling --queries {queries} --seeds {seeds}` (maps from `{}`).\n",
         data.display()
     )?;
     writeln!(md, "Machine: {}.  ", provenance())?;

@@ -18,7 +18,7 @@ use cnrrt::corners::convex_corners;
 use cnrrt::corners::generate::{Density, GeneratorOptions, generate_map};
 use cnrrt::grid::reference::{is_valid_path_brute_force, is_valid_segment_brute_force};
 use cnrrt::grid::{Mask, OccupancyGrid};
-use cnrrt::{Query, SamplerOptions, plan_with_options};
+use cnrrt::{Profile, Query, plan_with_options};
 use std::collections::VecDeque;
 
 /// What the sweep covers.
@@ -248,16 +248,28 @@ pub struct StressOutcome {
     pub endpoints: &'static str,
     /// The independent grid search's verdict.
     pub solvable: bool,
-    /// Per planner: whether it returned a path.
-    pub solved: Vec<(PlannerKind, bool)>,
+    /// Per planner and profile: whether it returned a path.
+    pub solved: Vec<((PlannerKind, Profile), bool)>,
     /// Broken invariants, each a sentence; empty when all hold.
     pub violations: Vec<String>,
 }
 
-/// Runs every planner in `planners` on `problem` and checks the invariants.
+/// What the sweep runs: every planner under the paper profile (with the sweep's iteration
+/// budget), and every sampling planner under the practical profile (with its own budgets).
+pub fn stress_variants() -> Vec<(PlannerKind, Profile)> {
+    let paper = PlannerKind::ALL.map(|k| (k, Profile::Paper));
+    let practical = PlannerKind::ALL
+        .into_iter()
+        .filter(|&k| k != PlannerKind::LtaStar)
+        .map(|k| (k, Profile::Practical));
+    paper.into_iter().chain(practical).collect()
+}
+
+/// Runs every planner and profile in `variants` on `problem` and checks the invariants;
+/// `iterations` is the paper profile's budget.
 pub fn check_problem(
     problem: &StressProblem,
-    planners: &[PlannerKind],
+    variants: &[(PlannerKind, Profile)],
     iterations: usize,
 ) -> StressOutcome {
     let q = &problem.query;
@@ -266,62 +278,67 @@ pub fn check_problem(
     let mut violations = Vec::new();
     let mut solved = Vec::new();
     let seed = problem.index as u64;
-    let run = |kind: PlannerKind| {
-        let mut config = kind.paper_config();
-        config.max_iterations = iterations;
+    let config_of = |kind: PlannerKind, profile: Profile| {
+        let mut config = profile.config(kind, &q.problem);
+        if profile == Profile::Paper {
+            config.max_iterations = iterations;
+        }
+        config
+    };
+    let run = |kind: PlannerKind, profile: Profile| {
         plan_with_options(
             kind,
             q,
             Some(&problem.mask),
-            &SamplerOptions::default(),
-            &config,
+            &profile.sampler_options(),
+            &config_of(kind, profile),
             seed,
         )
     };
-    for &kind in planners {
-        let s: Solution = match run(kind) {
+    for &(kind, profile) in variants {
+        let s: Solution = match run(kind, profile) {
             Ok(s) => s,
             Err(e) => {
-                violations.push(format!("{kind}: error on a valid query: {e}"));
-                solved.push((kind, false));
+                violations.push(format!("{kind} ({profile}): error on a valid query: {e}"));
+                solved.push(((kind, profile), false));
                 continue;
             }
         };
         let budget = if kind == PlannerKind::LtaStar {
             usize::MAX
         } else {
-            iterations
+            config_of(kind, profile).max_iterations
         };
         if s.iterations > budget {
-            violations.push(format!("{kind}: {} iterations > {budget}", s.iterations));
+            violations.push(format!("{kind} ({profile}): {} iterations > {budget}", s.iterations));
         }
         let success = s.is_success();
         if success {
             if s.path.first() != Some(&start) || s.path.last() != Some(&goal) {
-                violations.push(format!("{kind}: path does not join start and goal"));
+                violations.push(format!("{kind} ({profile}): path does not join start and goal"));
             }
             if !is_valid_path_brute_force(&q.planning, &s.path) {
-                violations.push(format!("{kind}: invalid path {:?}", s.path));
+                violations.push(format!("{kind} ({profile}): invalid path {:?}", s.path));
             }
             if s.length < (goal - start).norm() - 1e-9 {
-                violations.push(format!("{kind}: length {} < straight line", s.length));
+                violations.push(format!("{kind} ({profile}): length {} < straight line", s.length));
             }
             if !solvable {
-                violations.push(format!("{kind}: a path where the grid search finds none"));
+                violations.push(format!("{kind} ({profile}): a path where the grid search finds none"));
             }
         } else if !s.path.is_empty() {
-            violations.push(format!("{kind}: failure with a path"));
+            violations.push(format!("{kind} ({profile}): failure with a path"));
         }
         if kind == PlannerKind::LtaStar && success != solvable {
             violations.push(format!("LTA*: success {success} but solvable {solvable}"));
         }
         if problem.index.is_multiple_of(10) {
-            match run(kind) {
+            match run(kind, profile) {
                 Ok(again) if again.path == s.path && again.iterations == s.iterations => {}
-                _ => violations.push(format!("{kind}: not reproducible with seed {seed}")),
+                _ => violations.push(format!("{kind} ({profile}): not reproducible with seed {seed}")),
             }
         }
-        solved.push((kind, success));
+        solved.push(((kind, profile), success));
     }
     StressOutcome {
         index: problem.index,

@@ -1,9 +1,10 @@
 //! The CI slice of the stress sweep (`cnrrt-bench stress` runs 10 000): 360 problems, two
 //! full cycles of density × margin × size × endpoint kind, every planner, no broken invariant.
-use cnrrt::PlannerKind;
 use cnrrt::core::Point;
 use cnrrt::grid::OccupancyGrid;
-use cnrrt_bench::stress::{StressOptions, check_problem, solvable_by_grid_search, stress_problem};
+use cnrrt_bench::stress::{
+    StressOptions, check_problem, solvable_by_grid_search, stress_problem, stress_variants,
+};
 
 #[test]
 fn a_slice_of_the_sweep_breaks_no_invariant() {
@@ -17,7 +18,7 @@ fn a_slice_of_the_sweep_breaks_no_invariant() {
         let Some(problem) = stress_problem(&options, i) else {
             continue;
         };
-        let outcome = check_problem(&problem, &PlannerKind::ALL, options.iterations);
+        let outcome = check_problem(&problem, &stress_variants(), options.iterations);
         assert!(
             outcome.violations.is_empty(),
             "problem {i}: {:?}",
@@ -46,7 +47,7 @@ fn the_problems_that_found_bugs_stay_fixed() {
     let options = StressOptions::default();
     for i in FOUND_BUGS {
         let problem = stress_problem(&options, i).expect("the problem generates");
-        let outcome = check_problem(&problem, &PlannerKind::ALL, options.iterations);
+        let outcome = check_problem(&problem, &stress_variants(), options.iterations);
         assert!(outcome.solvable, "problem {i}");
         assert!(
             outcome.violations.is_empty(),

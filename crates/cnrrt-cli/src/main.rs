@@ -130,7 +130,11 @@ enum Command {
         /// docs/decisions.md ($CNRRT_MODEL, then fixtures/models/guidance.onnx).
         #[arg(long)]
         model: Option<PathBuf>,
-        /// Iterations N_iter (paper: 1000).
+        /// practical (default: budgets that follow the map, the completeness share, path
+        /// smoothing; docs/decisions.md) or paper (the paper's algorithm and numbers exactly).
+        #[arg(long, default_value = "practical")]
+        profile: cnrrt::Profile,
+        /// Iterations N_iter (paper: 1000; practical: from the start-goal distance).
         #[arg(long, allow_negative_numbers = true)]
         iterations: Option<usize>,
         /// Step eta (paper: 5).
@@ -182,6 +186,21 @@ enum Command {
         /// Seed of the first map (map i uses first_seed + i).
         #[arg(long, default_value_t = 10_000)]
         first_seed: u64,
+    },
+    /// Regenerate the evaluation maps of the families unlike the benchmark generator's
+    /// (thin walls, mazes, curved obstacles, rooms, city crops) into a folder
+    /// (fixtures/families), one subfolder and scenarios.json per family.
+    Families {
+        /// Output folder.
+        #[arg(long, default_value = "fixtures/families")]
+        out: PathBuf,
+        /// Maps per family (seeds 1..=maps).
+        #[arg(long, default_value_t = 20)]
+        maps: u64,
+        /// Folder with the city maps cropped for the city-crop family (Boston_0_256.map and
+        /// Paris_0_256.map; the maps alternate).
+        #[arg(long, default_value = "fixtures/movingai")]
+        cities: PathBuf,
     },
     /// Regenerate the 18 benchmark maps and scenarios.json into a folder (fixtures/maps).
     Fixtures {
@@ -311,6 +330,41 @@ fn write_fixtures(dir: &Path) -> Result<Vec<Scenario>, Failure> {
     Ok(scenarios)
 }
 
+/// The cities whose crops make the city-crop evaluation family (Berlin is kept for the
+/// full-size street maps).
+const CROP_CITIES: [&str; 2] = ["Boston_0_256.map", "Paris_0_256.map"];
+
+/// Writes `maps` maps of every family into `dir/<family>/`, with a scenarios.json each.
+fn write_families(dir: &Path, maps: u64, cities: &Path) -> Result<usize, Failure> {
+    use cnrrt_corners::families::{Family, city_crop, generate_family_map};
+    let options = GeneratorOptions::default();
+    let sources: Vec<OccupancyGrid> = CROP_CITIES
+        .iter()
+        .map(|c| load(&cities.join(c)))
+        .collect::<Result<_, _>>()?;
+    let mut written = 0;
+    for family in Family::SYNTHETIC.into_iter().chain([Family::CityCrop]) {
+        let folder = dir.join(family.name());
+        std::fs::create_dir_all(&folder)
+            .map_err(|e| Failure(format!("{}: cannot create: {e}", folder.display())))?;
+        let mut scenarios = Vec::new();
+        for seed in 1..=maps {
+            let map = match family {
+                Family::CityCrop => city_crop(&sources[(seed as usize) % sources.len()], seed, &options)?,
+                f => generate_family_map(f, seed, &options)?,
+            };
+            let name = format!("map{seed}.png");
+            io::save_map(&map.raw, folder.join(&name))?;
+            scenarios.push(map.scenario(name));
+            written += 1;
+        }
+        let path = folder.join("scenarios.json");
+        std::fs::write(&path, scenarios_to_json(&scenarios))
+            .map_err(|e| Failure(format!("{}: cannot write: {e}", path.display())))?;
+    }
+    Ok(written)
+}
+
 fn load(path: &PathBuf) -> Result<OccupancyGrid, Failure> {
     Ok(io::load_map(path)?)
 }
@@ -407,6 +461,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
             seed,
             mask,
             model,
+            profile,
             iterations,
             step,
             radius,
@@ -426,19 +481,19 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 Point::new(start[0], start[1]),
                 Point::new(goal[0], goal[1]),
             )?;
-            let mut config = planner.paper_config();
+            let mut config = profile.config(planner, &query.problem);
             config.max_iterations = iterations.unwrap_or(config.max_iterations);
             config.step = step.unwrap_or(config.step);
             config.radius = radius.unwrap_or(config.radius);
-            config.shortcut = shortcut;
+            config.shortcut |= shortcut;
             config.record_tree = svg.is_some();
-            let defaults = SamplerOptions::default();
+            let defaults = profile.sampler_options();
             let sampler = SamplerOptions {
                 neural_alpha: neural_alpha.unwrap_or(defaults.neural_alpha),
                 alpha_explore: alpha_explore.unwrap_or(defaults.alpha_explore),
                 alpha_pred: alpha_pred.unwrap_or(defaults.alpha_pred),
-                rescue_after,
-                rescue_region: rescue_region.unwrap_or_default(),
+                rescue_after: rescue_after.or(defaults.rescue_after),
+                rescue_region: rescue_region.unwrap_or(defaults.rescue_region),
                 ..defaults
             };
             let guidance = Guidance {
@@ -455,6 +510,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 let path: Vec<[f64; 2]> = s.path.iter().map(|p| [p.x, p.y]).collect();
                 let out = serde_json::json!({
                     "planner": planner.name(),
+                    "profile": profile.name(),
                     "map": map.display().to_string(),
                     "margin": margin,
                     "seed": seed,
@@ -518,6 +574,11 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 data.seconds,
                 rayon::current_num_threads()
             );
+            Ok(())
+        }
+        Command::Families { out, maps, cities } => {
+            let n = write_families(&out, maps, &cities)?;
+            outln!("{}: {n} maps in 5 families, a scenarios.json each", out.display());
             Ok(())
         }
         Command::Fixtures { out } => {

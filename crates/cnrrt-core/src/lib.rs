@@ -22,6 +22,7 @@ mod metrics;
 mod rng;
 mod rrt_star;
 mod sampler;
+mod smooth;
 mod solution;
 mod validity;
 
@@ -29,10 +30,11 @@ pub use config_error::ConfigError;
 pub use geometry::{Bounds, Point, Problem, ProblemError};
 pub use metrics::{path_length, path_smoothness, wrap_angle};
 pub use rng::SeededRng;
-pub use rrt_star::{Control, EarlyStop, Progress, RrtStar, RrtStarConfig, shortcut_path};
+pub use rrt_star::{Control, EarlyStop, Progress, RrtStar, RrtStarConfig};
+pub use smooth::{reachable_prefix, shortcut_path, tighten_path};
 pub use sampler::{
     ConvexHybrid, CornerSets, Ellipse, Informed, MAX_TRIES, Mixture, Neural, NeuralInformed,
-    PointSet, Rescue, SampleContext, Sampler, Uniform,
+    Jitter, PointSet, Rescue, SampleContext, Sampler, Uniform,
 };
 pub use solution::{Solution, StopReason};
 pub use validity::Validity;

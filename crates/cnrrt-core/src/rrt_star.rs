@@ -1,6 +1,7 @@
 //! RRT* (Karaman & Frazzoli 2011) as the paper runs it (§3.2, §3.6.1, §4.1), generic over
 //! the validity oracle and the sampler.
 use crate::index::NodeIndex;
+use crate::smooth::{TIGHTEN_ROUNDS, reachable_prefix, shortcut_path, tighten_path};
 use crate::{
     ConfigError, Point, Problem, SampleContext, Sampler, SeededRng, Solution, StopReason, Validity,
 };
@@ -57,6 +58,14 @@ pub struct RrtStarConfig {
     pub shrinking_radius: Option<f64>,
     /// Shortcut the final path (see [`shortcut_path`]); off for the paper's figures.
     pub shortcut: bool,
+    /// Pull the final path taut after shortcutting (see [`tighten_path`]); off for the
+    /// paper's figures.
+    pub tighten: bool,
+    /// When the step toward a sample is blocked, keep its reachable part (the longest valid
+    /// prefix, found by bisection) instead of discarding the sample. The paper discards it;
+    /// with a finite sample set (corners) that freezes the tree behind long walls
+    /// (docs/decisions.md, "Practical profile").
+    pub extend_to_reachable: bool,
     /// Keep the tree's edges in [`Solution::tree`] (for pictures).
     pub record_tree: bool,
 }
@@ -80,6 +89,8 @@ impl RrtStarConfig {
             goal_bias: 0.05,
             shrinking_radius: None,
             shortcut: false,
+            tighten: false,
+            extend_to_reachable: false,
             record_tree: false,
         }
     }
@@ -488,8 +499,11 @@ impl RrtStar {
                 if cfg.shortcut {
                     path = shortcut_path(&path, validity);
                 }
+                if cfg.tighten {
+                    path = tighten_path(&path, validity, TIGHTEN_ROUNDS);
+                }
                 let mut s = Solution::from_path(path, iterations, Duration::ZERO);
-                if cfg.shortcut {
+                if cfg.shortcut || cfg.tighten {
                     s.unshortened_length = Some(raw_length);
                 }
                 s
@@ -527,11 +541,17 @@ impl RrtStar {
         if d == 0.0 {
             return; // already in the tree
         }
-        let new = if d <= cfg.step {
+        let mut new = if d <= cfg.step {
             target
         } else {
             from + (target - from) * (cfg.step / d)
         };
+        if cfg.extend_to_reachable && !validity.is_valid_segment(&from, &new) {
+            match reachable_prefix(&from, &new, validity) {
+                Some(p) => new = p,
+                None => return,
+            }
+        }
         if new == from || !validity.is_valid_point(&new) {
             return;
         }
@@ -592,36 +612,4 @@ impl<V: Validity + ?Sized> Validity for DynValidity<'_, V> {
     fn is_valid_segment(&self, a: &Point, b: &Point) -> bool {
         self.0.is_valid_segment(a, b)
     }
-}
-
-/// Removes waypoints while the path stays valid: from each kept point, jump to the farthest
-/// later point it sees directly (greedy, deterministic; like OMPL's `reduceVertices` without
-/// the randomness). The ends are kept; a path that was valid stays valid and never gets
-/// longer.
-///
-/// ```
-/// use cnrrt_core::{shortcut_path, Point, Validity};
-/// # struct Open;
-/// # impl Validity for Open {
-/// #     fn is_valid_point(&self, _: &Point) -> bool { true }
-/// #     fn is_valid_segment(&self, _: &Point, _: &Point) -> bool { true }
-/// # }
-/// let zigzag = [Point::new(0.0, 0.0), Point::new(1.0, 1.0), Point::new(2.0, 0.0), Point::new(3.0, 1.0)];
-/// assert_eq!(shortcut_path(&zigzag, &Open), vec![zigzag[0], zigzag[3]]);
-/// ```
-pub fn shortcut_path<V: Validity + ?Sized>(path: &[Point], validity: &V) -> Vec<Point> {
-    if path.len() <= 2 {
-        return path.to_vec();
-    }
-    let mut out = vec![path[0]];
-    let mut i = 0;
-    while i < path.len() - 1 {
-        let mut j = path.len() - 1;
-        while j > i + 1 && !validity.is_valid_segment(&path[i], &path[j]) {
-            j -= 1;
-        }
-        out.push(path[j]);
-        i = j;
-    }
-    out
 }

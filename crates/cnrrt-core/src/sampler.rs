@@ -567,3 +567,67 @@ impl Sampler for ConvexHybrid {
         self.sets[k].sample(ctx, rng)
     }
 }
+
+/// `inner`'s point moved by a uniform offset in the disc of `radius`, redrawn (up to 4 times)
+/// while the moved point is outside the bounds or invalid; `inner`'s own point when every
+/// try fails. With `radius = 0` it is `inner`.
+///
+/// Why: a sampler over a finite set (corners) draws the same points again and again, and
+/// RRT*'s extension toward a fixed point from a fixed tree is deterministic, so a blocked
+/// draw stays blocked. A little spread around each point changes the nearest node and the
+/// direction of the step (docs/decisions.md, "Practical profile").
+///
+/// ```
+/// use cnrrt_core::{Bounds, Jitter, Point, PointSet, Problem, SampleContext, Sampler, SeededRng, Validity};
+/// # struct Open;
+/// # impl Validity for Open {
+/// #     fn is_valid_point(&self, _: &Point) -> bool { true }
+/// #     fn is_valid_segment(&self, _: &Point, _: &Point) -> bool { true }
+/// # }
+/// let bounds = Bounds::new(Point::new(0.0, 0.0), Point::new(20.0, 20.0)).unwrap();
+/// let problem = Problem::new(Point::new(1.0, 1.0), Point::new(19.0, 19.0), bounds).unwrap();
+/// let ctx = SampleContext { problem: &problem, validity: &Open, iteration: 0, best_cost: None };
+/// let corner = Point::new(10.0, 10.0);
+/// let s = Jitter::new(PointSet::new(vec![corner]), 2.0).unwrap();
+/// let p = s.sample(&ctx, &mut SeededRng::new(4));
+/// assert!(nalgebra::distance(&p, &corner) <= 2.0);
+/// assert!(Jitter::new(PointSet::new(vec![corner]), -1.0).is_err());
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct Jitter<S> {
+    inner: S,
+    radius: f64,
+}
+
+impl<S: Sampler> Jitter<S> {
+    /// `radius` must be finite and non-negative.
+    pub fn new(inner: S, radius: f64) -> Result<Self, ConfigError> {
+        if !(radius.is_finite() && radius >= 0.0) {
+            return Err(ConfigError::NonNegative {
+                name: "jitter radius",
+                value: radius,
+            });
+        }
+        Ok(Self { inner, radius })
+    }
+}
+
+impl<S: Sampler> Sampler for Jitter<S> {
+    fn sample(&self, ctx: &SampleContext<'_>, rng: &mut SeededRng) -> Point {
+        let p = self.inner.sample(ctx, rng);
+        if self.radius == 0.0 {
+            return p;
+        }
+        for _ in 0..4 {
+            let (x, y) = (rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0));
+            if x * x + y * y > 1.0 {
+                continue;
+            }
+            let q = Point::new(p.x + x * self.radius, p.y + y * self.radius);
+            if ctx.problem.bounds.contains(&q) && ctx.validity.is_valid_point(&q) {
+                return q;
+            }
+        }
+        p
+    }
+}

@@ -129,6 +129,18 @@ pub enum GenerateError {
         /// Maps tried.
         attempts: usize,
     },
+    /// No map of a family with a valid, reachable, distant pair was found.
+    #[error(
+        "no {family} map with a start-goal pair at least {min_distance} cells apart after {attempts} attempts; lower min_distance or the margin"
+    )]
+    NoFamilyPair {
+        /// The family asked for.
+        family: &'static str,
+        /// The distance asked for.
+        min_distance: f64,
+        /// Maps tried.
+        attempts: usize,
+    },
 }
 
 /// A generated map and one start–goal query on it.
@@ -502,10 +514,10 @@ pub fn benchmark_set() -> Vec<(Density, u64, String)> {
 /// let text = scenarios_to_json(&[s.clone()]);
 /// assert_eq!(serde_json::from_str::<Vec<Scenario>>(&text).unwrap(), vec![s]);
 /// ```
-pub fn scenarios_to_json(scenarios: &[Scenario]) -> String {
+pub fn scenarios_to_json<T: Serialize>(scenarios: &[T]) -> String {
     let lines: Vec<String> = scenarios
         .iter()
-        .map(|s| serde_json::to_string(s).expect("a Scenario always serialises"))
+        .map(|s| serde_json::to_string(s).expect("a scenario always serialises"))
         .collect();
     if lines.is_empty() {
         return "[]\n".to_string();

@@ -15,6 +15,7 @@
 #![deny(missing_docs)]
 
 mod detect;
+pub mod families;
 pub mod generate;
 mod partition;
 

@@ -10,14 +10,10 @@ fn tmp(name: &str) -> PathBuf {
     dir.join(name)
 }
 
-/// The committed 256-cell Moving AI maps (fixtures/movingai), and the larger ones from
-/// `../shared/data/movingai` when that folder is present (development machines).
+/// The committed Moving AI maps (fixtures/movingai).
 fn movingai_dir(name: &str) -> Option<PathBuf> {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
-    [
-        root.join("fixtures/movingai"),
-        root.join("../shared/data/movingai"),
-    ]
+    [root.join("fixtures/movingai")]
     .into_iter()
     .map(|d| d.join(name))
     .find(|p| p.exists())

@@ -1,0 +1,352 @@
+//! The reliability experiment: both profiles of the learned planners over the fixtures, the
+//! map families unlike the generator's, and the Moving AI street maps, each path compared
+//! with the LTA* optimum (`cnrrt-bench reliability`, docs/results/practical.md).
+//!
+//! Two collections of problems exist, and settings are chosen only on the first:
+//! - **tune**: made on the fly from seeds no committed file uses (polygon maps of seeds
+//!   50 000+, synthetic family maps of seeds 60 000+, and generated planning grids of seeds
+//!   70 000+ scaled up 1×, 2× and 4× in place of the street maps). No city is tuned on, so
+//!   the city crops and the Berlin maps are held out entirely;
+//! - **eval**: the committed files (`fixtures/maps`, `fixtures/families`, and the Berlin maps
+//!   of `fixtures/movingai` at 256, 512 and 1024).
+use crate::{BenchError, fixture_problems};
+use cnrrt::corners::families::{Family, FamilyScenario, generate_family_map};
+use cnrrt::corners::generate::{Density, GeneratorOptions, generate_map};
+use cnrrt::grid::OccupancyGrid;
+use cnrrt::grid::io::{self, ScenarioEntry};
+use cnrrt::{Query, core::Point};
+use std::path::{Path, PathBuf};
+
+/// One problem of a set.
+#[derive(Clone, Debug)]
+pub struct SetProblem {
+    /// The set's name (`fixtures-hard`, `maze`, `movingai-1024`, …).
+    pub set: String,
+    /// The problem's name within the set.
+    pub name: String,
+    /// The query.
+    pub query: Query,
+}
+
+/// Which collection.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Collection {
+    /// Generated from seeds of their own, for choosing settings.
+    Tune,
+    /// The committed evaluation files, for reporting.
+    Eval,
+}
+
+/// The repository's `fixtures/` folder.
+pub fn fixtures_root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fixtures")
+}
+
+/// The map files of the cities whose crops are evaluated (the others are for tuning and
+/// training).
+pub const EVAL_CITIES: [&str; 2] = ["Boston_0_256.map", "Paris_0_256.map"];
+
+/// The Moving AI map sizes of the scaling sets.
+pub const MOVINGAI_SIZES: [usize; 3] = [256, 512, 1024];
+
+fn fail(path: &Path, reason: impl ToString) -> BenchError {
+    BenchError::Fixture {
+        path: path.display().to_string(),
+        reason: reason.to_string(),
+    }
+}
+
+fn query(set: &str, name: String, raw: OccupancyGrid, margin: f64, s: Point, g: Point) -> Result<SetProblem, BenchError> {
+    let query = Query::new(raw, margin, s, g).map_err(|source| BenchError::Plan {
+        problem: name.clone(),
+        source,
+    })?;
+    Ok(SetProblem {
+        set: set.to_string(),
+        name,
+        query,
+    })
+}
+
+/// `count` of the longest queries of `scen`, evenly spread over its last fifth (the highest
+/// buckets), as cell centres.
+pub fn longest_queries(scen: &[ScenarioEntry], count: usize) -> Vec<(Point, Point)> {
+    let tail = &scen[scen.len() * 4 / 5..];
+    let n = count.min(tail.len());
+    (0..n)
+        .map(|i| &tail[i * tail.len() / n])
+        .map(|e| {
+            (
+                Point::new(e.start.0 as f64 + 0.5, e.start.1 as f64 + 0.5),
+                Point::new(e.goal.0 as f64 + 0.5, e.goal.1 as f64 + 0.5),
+            )
+        })
+        .collect()
+}
+
+/// `grid` with every cell repeated `k × k` times.
+pub fn upscale(grid: &OccupancyGrid, k: usize) -> OccupancyGrid {
+    OccupancyGrid::from_fn(grid.width() * k, grid.height() * k, |r, c| {
+        grid.get(r / k, c / k) == Some(true)
+    })
+    .expect("an upscaled map within MAX_CELLS")
+}
+
+/// Loads a family's committed `scenarios.json`.
+pub fn family_problems(dir: &Path, family: Family) -> Result<Vec<SetProblem>, BenchError> {
+    let folder = dir.join(family.name());
+    let file = folder.join("scenarios.json");
+    let text = std::fs::read_to_string(&file).map_err(|e| fail(&file, e))?;
+    let scenarios: Vec<FamilyScenario> = serde_json::from_str(&text).map_err(|e| fail(&file, e))?;
+    scenarios
+        .into_iter()
+        .map(|s| {
+            let raw = io::load_map(folder.join(&s.map)).map_err(|e| fail(&folder.join(&s.map), e))?;
+            query(
+                family.name(),
+                format!("{}/{}", family.name(), s.map),
+                raw,
+                s.margin,
+                Point::new(s.start[0], s.start[1]),
+                Point::new(s.goal[0], s.goal[1]),
+            )
+        })
+        .collect()
+}
+
+/// Every family in evaluation order, city crops last.
+pub const FAMILIES: [Family; 5] = [
+    Family::ThinWalls,
+    Family::Maze,
+    Family::Curved,
+    Family::Rooms,
+    Family::CityCrop,
+];
+
+/// The problems of `collection`: per fixture density (`maps_per_set` generated maps for
+/// tune), per family (`maps_per_set` maps), and per Moving AI size (`movingai_queries`).
+pub fn collection_problems(
+    collection: Collection,
+    maps_per_set: usize,
+    movingai_queries: usize,
+) -> Result<Vec<SetProblem>, BenchError> {
+    let root = fixtures_root();
+    let movingai = root.join("movingai");
+    let load = |name: &str| {
+        let path = movingai.join(name);
+        io::load_map(&path).map_err(|e| fail(&path, e))
+    };
+    let load_scen = |name: &str| {
+        let path = movingai.join(format!("{name}.scen"));
+        io::load_scen(&path).map_err(|e| fail(&path, e))
+    };
+    let opts = GeneratorOptions::default();
+    let mut out = Vec::new();
+    match collection {
+        Collection::Eval => {
+            for p in fixture_problems(root.join("maps"))? {
+                out.push(SetProblem {
+                    set: format!("fixtures-{}", p.density.name()),
+                    name: p.name,
+                    query: p.query,
+                });
+            }
+            for family in FAMILIES {
+                out.extend(family_problems(&root.join("families"), family)?);
+            }
+            for size in MOVINGAI_SIZES {
+                let name = format!("Berlin_0_{size}.map");
+                let raw = load(&name)?;
+                for (i, (s, g)) in longest_queries(&load_scen(&name)?, movingai_queries)
+                    .into_iter()
+                    .enumerate()
+                {
+                    out.push(query(&format!("movingai-{size}"), format!("{name}#{i}"), raw.clone(), 0.0, s, g)?);
+                }
+            }
+        }
+        Collection::Tune => {
+            for density in Density::ALL {
+                for i in 0..maps_per_set as u64 {
+                    let m = generate_map(density, 50_000 + i, &opts).map_err(|e| fail(Path::new("generator"), e))?;
+                    out.push(query(&format!("fixtures-{}", density.name()), format!("{density}/{}", 50_000 + i), m.raw, m.margin, m.start, m.goal)?);
+                }
+            }
+            for family in Family::SYNTHETIC {
+                for i in 0..maps_per_set as u64 {
+                    let seed = 60_000 + i;
+                    let m = generate_family_map(family, seed, &opts)
+                        .map_err(|e| fail(Path::new("generator"), e))?;
+                    out.push(query(family.name(), format!("{family}/{seed}"), m.raw, m.margin, m.start, m.goal)?);
+                }
+            }
+            // Large maps: generated planning grids scaled up (margin 0, as the street maps),
+            // so no city is tuned on: the city crops and the Berlin maps stay held out.
+            for (k, size) in [(1usize, 256usize), (2, 512), (4, 1024)] {
+                for i in 0..movingai_queries as u64 {
+                    let seed = 70_000 + i;
+                    let planning = if i % 2 == 0 {
+                        let m = generate_map(Density::Hard, seed, &opts);
+                        m.map(|m| (m.planning, m.start, m.goal))
+                    } else {
+                        let m = generate_family_map(Family::SYNTHETIC[(i as usize / 2) % 4], seed, &opts);
+                        m.map(|m| (m.planning, m.start, m.goal))
+                    }
+                    .map_err(|e| fail(Path::new("generator"), e))?;
+                    let (grid, s, g) = planning;
+                    let up = |p: Point| Point::new(p.x * k as f64, p.y * k as f64);
+                    out.push(query(&format!("movingai-{size}"), format!("scaled-{seed}x{k}"), upscale(&grid, k), 0.0, up(s), up(g))?);
+                }
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// A planner under a profile, with the practical numbers it uses (ablations change them).
+#[derive(Clone, Debug)]
+pub struct Variant {
+    /// The planner.
+    pub kind: cnrrt::PlannerKind,
+    /// Its profile.
+    pub profile: cnrrt::Profile,
+    /// The practical numbers (ignored by the paper profile).
+    pub settings: cnrrt::PracticalSettings,
+    /// The row's label (`convex-neural-rrt-star (practical)`, or an ablation's name).
+    pub label: String,
+}
+
+impl Variant {
+    /// `kind` under `profile` with the default practical numbers.
+    pub fn new(kind: cnrrt::PlannerKind, profile: cnrrt::Profile) -> Self {
+        Self {
+            kind,
+            profile,
+            settings: cnrrt::PracticalSettings::default(),
+            label: format!("{kind} ({profile})"),
+        }
+    }
+
+    /// The RRT* settings and guidance options for `query`.
+    pub fn options(&self, query: &Query) -> (cnrrt::core::RrtStarConfig, cnrrt::GuidedOptions) {
+        match self.profile {
+            cnrrt::Profile::Paper => (self.kind.paper_config(), cnrrt::GuidedOptions::default()),
+            cnrrt::Profile::Practical => (
+                self.settings.config(&query.problem),
+                cnrrt::GuidedOptions {
+                    sampler: self.settings.sampler_options(),
+                    ..cnrrt::GuidedOptions::default()
+                },
+            ),
+        }
+    }
+}
+
+/// One run of a variant on a problem.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct ReliabilityRun {
+    /// The set.
+    pub set: String,
+    /// The problem.
+    pub problem: String,
+    /// The variant's label.
+    pub variant: String,
+    /// The seed.
+    pub seed: u64,
+    /// Whether a path was found.
+    pub success: bool,
+    /// Whether the path passed the brute-force validity reference (true on failure).
+    pub valid: bool,
+    /// Length / the LTA* length, on success.
+    pub ratio: Option<f64>,
+    /// Smoothness in radians, on success.
+    pub smoothness: Option<f64>,
+    /// Seconds of the whole query, inference included.
+    pub time_s: f64,
+    /// Seconds of inference (learned planners).
+    pub inference_s: Option<f64>,
+}
+
+/// Runs every variant on every problem with seeds `0..seeds`, one at a time. The model
+/// predicts once per problem and that prediction (and its measured time) serves every seed
+/// and variant; LTA* runs three times per problem and its median time is reported.
+pub fn run_reliability(
+    problems: &[SetProblem],
+    variants: &[Variant],
+    seeds: u64,
+    predictor: &cnrrt::Predictor,
+    mut progress: impl FnMut(usize),
+) -> Result<(Vec<ReliabilityRun>, Vec<ReliabilityRun>), BenchError> {
+    use cnrrt::PlannerKind;
+    use cnrrt::grid::reference::is_valid_path_brute_force;
+    let mut runs = Vec::new();
+    let mut optimum_runs = Vec::new();
+    let mut done = 0;
+    for p in problems {
+        let failed = |source| BenchError::Plan {
+            problem: p.name.clone(),
+            source,
+        };
+        let lta_config = PlannerKind::LtaStar.paper_config();
+        let mut lta: Vec<cnrrt::core::Solution> = (0..3)
+            .map(|_| cnrrt::plan(PlannerKind::LtaStar, &p.query, None, &lta_config, 0))
+            .collect::<Result<_, _>>()
+            .map_err(failed)?;
+        lta.sort_by_key(|s| s.elapsed);
+        let optimum = lta[1].length;
+        optimum_runs.push(ReliabilityRun {
+            set: p.set.clone(),
+            problem: p.name.clone(),
+            variant: "lta-star".into(),
+            seed: 0,
+            success: lta[1].is_success(),
+            valid: !lta[1].is_success() || is_valid_path_brute_force(&p.query.planning, &lta[1].path),
+            ratio: lta[1].is_success().then_some(1.0),
+            smoothness: lta[1].smoothness.is_finite().then_some(lta[1].smoothness),
+            time_s: lta[1].elapsed.as_secs_f64(),
+            inference_s: None,
+        });
+        let prediction = cnrrt::predict_regions(predictor, &p.query).map_err(failed)?;
+        for v in variants {
+            let (config, guided) = v.options(&p.query);
+            for seed in 0..seeds {
+                let s = if v.kind.needs_prediction() {
+                    cnrrt::plan_with_prediction(v.kind, &p.query, &prediction, &guided, &config, seed)
+                } else {
+                    cnrrt::plan_with_options(v.kind, &p.query, None, &guided.sampler, &config, seed)
+                }
+                .map_err(failed)?;
+                let success = s.is_success();
+                runs.push(ReliabilityRun {
+                    set: p.set.clone(),
+                    problem: p.name.clone(),
+                    variant: v.label.clone(),
+                    seed,
+                    success,
+                    valid: !success || is_valid_path_brute_force(&p.query.planning, &s.path),
+                    ratio: (success && optimum.is_finite()).then(|| s.length / optimum),
+                    smoothness: success.then_some(s.smoothness),
+                    time_s: s.elapsed.as_secs_f64(),
+                    inference_s: s.inference.map(|d| d.as_secs_f64()),
+                });
+                done += 1;
+                progress(done);
+            }
+        }
+    }
+    Ok((runs, optimum_runs))
+}
+
+/// The median of `values` (`None` when empty).
+pub fn median(mut values: Vec<f64>) -> Option<f64> {
+    if values.is_empty() {
+        return None;
+    }
+    values.sort_by(f64::total_cmp);
+    let n = values.len();
+    Some(if n % 2 == 1 {
+        values[n / 2]
+    } else {
+        0.5 * (values[n / 2 - 1] + values[n / 2])
+    })
+}

@@ -1,0 +1,325 @@
+//! `cnrrt-bench reliability`: runs [`crate::reliability`] and writes practical.md (and the
+//! ablation table) with the command, the machine and every practical number used.
+use crate::reliability::{
+    Collection, ReliabilityRun, Variant, collection_problems, median, run_reliability,
+};
+use crate::{progress_bar, provenance};
+use cnrrt::{PlannerKind, PracticalSettings, Profile};
+use std::fmt::Write as _;
+use std::path::PathBuf;
+
+/// The command line of `cnrrt-bench reliability`.
+#[derive(Clone, Debug)]
+pub struct ReliabilityArgs {
+    /// `eval` or `tune`.
+    pub collection: String,
+    /// Seeds per variant and problem.
+    pub seeds: u64,
+    /// Maps per generated set (tune).
+    pub maps: usize,
+    /// Queries per Moving AI size.
+    pub movingai_queries: usize,
+    /// Only sets whose name contains this.
+    pub only: Option<String>,
+    /// Planners.
+    pub planners: Vec<PlannerKind>,
+    /// Profiles.
+    pub profiles: Vec<Profile>,
+    /// Add the ablation rows.
+    pub ablate: bool,
+    /// `name=value` changes to the practical numbers.
+    pub practical: Vec<String>,
+    /// Model path.
+    pub model: Option<PathBuf>,
+    /// Output folder.
+    pub out: PathBuf,
+}
+
+type Failure = Box<dyn std::error::Error>;
+
+/// Applies `name=value` to `settings`.
+pub fn apply_setting(settings: &mut PracticalSettings, assignment: &str) -> Result<(), String> {
+    let (name, value) = assignment
+        .split_once('=')
+        .ok_or_else(|| format!("expected name=value, got {assignment:?}"))?;
+    let num = || {
+        value
+            .parse::<f64>()
+            .map_err(|_| format!("{name}: expected a number, got {value:?}"))
+    };
+    let flag = || {
+        value
+            .parse::<bool>()
+            .map_err(|_| format!("{name}: expected true or false, got {value:?}"))
+    };
+    match name {
+        "step_per_diagonal" => settings.step_per_diagonal = num()?,
+        "radius_per_step" => settings.radius_per_step = num()?,
+        "iterations_per_reference" => settings.iterations_per_reference = num()?,
+        "plateau_window" => settings.plateau_window = num()? as usize,
+        "plateau_relative" => settings.plateau_relative = num()?,
+        "uniform_share" => settings.uniform_share = num()?,
+        "corner_jitter" => settings.corner_jitter = num()?,
+        "extend_to_reachable" => settings.extend_to_reachable = flag()?,
+        "shortcut" => settings.shortcut = flag()?,
+        "tighten" => settings.tighten = flag()?,
+        "rescue_after" => {
+            settings.rescue_after = match value {
+                "none" => None,
+                v => Some(v.parse().map_err(|_| format!("rescue_after: expected a count or none, got {v:?}"))?),
+            }
+        }
+        _ => return Err(format!("unknown practical setting {name:?}")),
+    }
+    Ok(())
+}
+
+/// The practical profile with one ingredient off, for each ingredient: `(row name, settings)`.
+pub fn ablations(base: &PracticalSettings) -> Vec<(String, PracticalSettings)> {
+    let paper_budget = PracticalSettings {
+        step_per_diagonal: 0.0,       // the step's floor, the paper's 5
+        radius_per_step: 7.0 / 5.0,   // the paper's r_near = 7
+        iterations_per_reference: 1000.0,
+        plateau_window: 100,
+        plateau_relative: 0.01,
+        ..*base
+    };
+    vec![
+        ("no uniform share".into(), PracticalSettings { uniform_share: 0.0, ..*base }),
+        ("no corner jitter".into(), PracticalSettings { corner_jitter: 0.0, ..*base }),
+        ("no reachable extension".into(), PracticalSettings { extend_to_reachable: false, ..*base }),
+        ("no path-region rescue".into(), PracticalSettings { rescue_after: None, ..*base }),
+        ("no shortcut or tightening".into(), PracticalSettings { shortcut: false, tighten: false, ..*base }),
+        ("no tightening".into(), PracticalSettings { tighten: false, ..*base }),
+        ("paper budgets (η 5, r 7, 1000 it.)".into(), paper_budget),
+    ]
+}
+
+fn settings_text(s: &PracticalSettings) -> String {
+    format!(
+        "step = max(5, {} × map diagonal), r_near = {} × step, iterations = ⌈{} × max(1, max(distance, diagonal/2) / {:.1})⌉, early stop when the cost improves by less than {} × distance over {} iterations, uniform share {}, corner jitter {} cells, reachable extension {}, shortcut {}, tightening {}, path-region rescue after {}",
+        s.step_per_diagonal,
+        s.radius_per_step,
+        s.iterations_per_reference,
+        cnrrt::REFERENCE_DIAGONAL,
+        s.plateau_relative,
+        s.plateau_window,
+        s.uniform_share,
+        s.corner_jitter,
+        on_off(s.extend_to_reachable),
+        on_off(s.shortcut),
+        on_off(s.tighten),
+        s.rescue_after.map_or("never".to_string(), |a| format!("{a} iterations without a path")),
+    )
+}
+
+fn on_off(b: bool) -> &'static str {
+    if b { "on" } else { "off" }
+}
+
+/// One row's figures.
+struct Row {
+    runs: usize,
+    success: f64,
+    invalid: usize,
+    ratio: Option<f64>,
+    worst: Option<f64>,
+    smoothness: Option<f64>,
+    time_ms: Option<f64>,
+    inference_ms: Option<f64>,
+}
+
+fn row(runs: &[&ReliabilityRun]) -> Row {
+    let ok: Vec<&&ReliabilityRun> = runs.iter().filter(|r| r.success).collect();
+    let mean = |v: Vec<f64>| (!v.is_empty()).then(|| v.iter().sum::<f64>() / v.len() as f64);
+    let ratios: Vec<f64> = ok.iter().filter_map(|r| r.ratio).collect();
+    Row {
+        runs: runs.len(),
+        success: if runs.is_empty() { 0.0 } else { ok.len() as f64 / runs.len() as f64 },
+        invalid: runs.iter().filter(|r| !r.valid).count(),
+        worst: ratios.iter().copied().reduce(f64::max),
+        ratio: mean(ratios),
+        smoothness: mean(ok.iter().filter_map(|r| r.smoothness).collect()),
+        time_ms: median(runs.iter().map(|r| 1e3 * r.time_s).collect()),
+        inference_ms: median(runs.iter().filter_map(|r| r.inference_s).map(|s| 1e3 * s).collect()),
+    }
+}
+
+fn show(v: Option<f64>, digits: usize) -> String {
+    v.map_or("–".into(), |v| format!("{v:.digits$}"))
+}
+
+fn table_row(md: &mut String, label: &str, r: &Row) -> std::fmt::Result {
+    writeln!(
+        md,
+        "| {label} | {} | {:.1}% | {} | {} | {} | {} | {} | {} |",
+        r.runs,
+        100.0 * r.success,
+        r.invalid,
+        show(r.ratio, 4),
+        show(r.worst, 3),
+        show(r.smoothness, 2),
+        show(r.time_ms, 2),
+        show(r.inference_ms, 1),
+    )
+}
+
+const HEADER: &str = "| variant | runs | success | invalid paths | length / LTA* (mean) | worst | smoothness (rad) | time (ms, median) | inference (ms, median) |\n|---|---|---|---|---|---|---|---|---|";
+
+/// Runs the experiment and writes the tables.
+pub fn reliability(args: ReliabilityArgs) -> Result<(), Failure> {
+    let collection = match args.collection.as_str() {
+        "eval" => Collection::Eval,
+        "tune" => Collection::Tune,
+        other => return Err(format!("unknown collection {other:?}; expected eval or tune").into()),
+    };
+    let mut settings = PracticalSettings::default();
+    for a in &args.practical {
+        apply_setting(&mut settings, a)?;
+    }
+    let mut problems = collection_problems(collection, args.maps, args.movingai_queries)?;
+    if let Some(only) = &args.only {
+        problems.retain(|p| p.set.contains(only.as_str()));
+    }
+    let predictor = cnrrt::load_predictor(args.model.as_deref())?;
+    let mut variants = Vec::new();
+    for &kind in &args.planners {
+        for &profile in &args.profiles {
+            variants.push(Variant { settings, ..Variant::new(kind, profile) });
+        }
+    }
+    if args.ablate {
+        for (name, s) in ablations(&settings) {
+            variants.push(Variant {
+                kind: PlannerKind::ConvexNeuralRrtStar,
+                profile: Profile::Practical,
+                settings: s,
+                label: format!("convex-neural-rrt-star (practical, {name})"),
+            });
+        }
+    }
+    let bar = progress_bar(problems.len() * variants.len() * args.seeds as usize);
+    let (runs, optimum) = run_reliability(&problems, &variants, args.seeds, &predictor, |d| {
+        bar.set_position(d as u64)
+    })?;
+    bar.finish_and_clear();
+
+    let mut sets: Vec<String> = Vec::new();
+    for p in &problems {
+        if !sets.contains(&p.set) {
+            sets.push(p.set.clone());
+        }
+    }
+    let mut command = format!(
+        "cargo run --release -p cnrrt-bench -- reliability --collection {} --seeds {} --movingai-queries {}",
+        args.collection, args.seeds, args.movingai_queries
+    );
+    if collection == Collection::Tune {
+        write!(command, " --maps {}", args.maps)?;
+    }
+    if let Some(only) = &args.only {
+        write!(command, " --only {only}")?;
+    }
+    let names: Vec<&str> = args.planners.iter().map(|k| k.name()).collect();
+    write!(command, " --planners {}", names.join(","))?;
+    let profiles: Vec<&str> = args.profiles.iter().map(|p| p.name()).collect();
+    write!(command, " --profiles {}", profiles.join(","))?;
+    if args.ablate {
+        command.push_str(" --ablate");
+    }
+    if !args.practical.is_empty() {
+        write!(command, " --practical {}", args.practical.join(","))?;
+    }
+    let mut md = String::new();
+    writeln!(md, "# Both profiles against the LTA* optimum ({} collection)\n", args.collection)?;
+    writeln!(md, "Regenerate: `{command}`.\n")?;
+    writeln!(md, "Machine: {}.  ", provenance())?;
+    writeln!(
+        md,
+        "Model: `{}`. {} problems, {} seeds per variant (LTA* three times, its median time). The practical profile's numbers: {}. The paper profile: 1000 iterations, η = 5, r_near = 7, goal bias 0.05, Neural α = 0.5, α_explore = 0.2, α_pred = 0.5, Convex-Neural RRT*'s early stop (0.01 cells over 100 iterations), no post-processing.\n",
+        predictor.name(),
+        problems.len(),
+        args.seeds,
+        settings_text(&settings)
+    )?;
+    writeln!(
+        md,
+        "Every successful path is re-checked by the brute-force validity reference (`invalid paths` must be 0). Length / LTA* is over successful runs; LTA* is the exact optimum over convex corners, so a tightened path may be a little shorter (ratio below 1). Time is the whole query, corner extraction and inference included; the model predicts once per problem and that measured time is added to each run.\n"
+    )?;
+    writeln!(md, "## Convex-Neural RRT* per set\n")?;
+    writeln!(md, "| set | profile | success | length / LTA* | time (ms, median) | LTA* time (ms, median) |\n|---|---|---|---|---|---|")?;
+    for set in &sets {
+        let lta: Vec<&ReliabilityRun> = optimum.iter().filter(|r| &r.set == set).collect();
+        let lta_time = median(lta.iter().map(|r| 1e3 * r.time_s).collect());
+        for &profile in &args.profiles {
+            let label = format!("{} ({profile})", PlannerKind::ConvexNeuralRrtStar);
+            let mine: Vec<&ReliabilityRun> = runs.iter().filter(|r| &r.set == set && r.variant == label).collect();
+            if mine.is_empty() {
+                continue;
+            }
+            let r = row(&mine);
+            writeln!(
+                md,
+                "| {set} | {profile} | {:.1}% | {} | {} | {} |",
+                100.0 * r.success,
+                show(r.ratio, 4),
+                show(r.time_ms, 2),
+                show(lta_time, 2)
+            )?;
+        }
+    }
+    for set in &sets {
+        writeln!(md, "\n## {set}\n")?;
+        writeln!(md, "{HEADER}")?;
+        for v in &variants {
+            if v.label.contains(", no ") || v.label.contains(", paper budgets") {
+                continue;
+            }
+            let mine: Vec<&ReliabilityRun> = runs.iter().filter(|r| &r.set == set && r.variant == v.label).collect();
+            table_row(&mut md, &v.label, &row(&mine))?;
+        }
+        let lta: Vec<&ReliabilityRun> = optimum.iter().filter(|r| &r.set == set).collect();
+        table_row(&mut md, "lta-star", &row(&lta))?;
+    }
+    std::fs::create_dir_all(&args.out)?;
+    let stem = match collection {
+        Collection::Eval => "practical",
+        Collection::Tune => "practical-tune",
+    };
+    if args.ablate {
+        let mut ab = String::new();
+        writeln!(ab, "# Convex-Neural RRT*'s practical profile, one ingredient off at a time\n")?;
+        writeln!(ab, "Regenerate: `{command}`.\n")?;
+        writeln!(ab, "Machine: {}.  ", provenance())?;
+        writeln!(ab, "The full profile: {}. Each row switches one ingredient off; all sets together, then per set. {} seeds per problem.\n", settings_text(&settings), args.seeds)?;
+        let practical_label = format!("{} (practical)", PlannerKind::ConvexNeuralRrtStar);
+        let rows: Vec<&Variant> = variants
+            .iter()
+            .filter(|v| v.kind == PlannerKind::ConvexNeuralRrtStar && v.profile == Profile::Practical)
+            .collect();
+        writeln!(ab, "## All sets\n\n{HEADER}")?;
+        for v in &rows {
+            let mine: Vec<&ReliabilityRun> = runs.iter().filter(|r| r.variant == v.label).collect();
+            table_row(&mut ab, &v.label.replace(&practical_label, "full practical profile"), &row(&mine))?;
+        }
+        for set in &sets {
+            writeln!(ab, "\n## {set}\n\n{HEADER}")?;
+            for v in &rows {
+                let mine: Vec<&ReliabilityRun> = runs.iter().filter(|r| &r.set == set && r.variant == v.label).collect();
+                table_row(&mut ab, &v.label.replace(&practical_label, "full practical profile"), &row(&mine))?;
+            }
+        }
+        std::fs::write(args.out.join(format!("{stem}-ablation.md")), &ab)?;
+        print!("{ab}");
+    }
+    std::fs::write(args.out.join(format!("{stem}.md")), &md)?;
+    let json = serde_json::json!({
+        "provenance": provenance(),
+        "command": command,
+        "runs": runs,
+        "lta_star": optimum,
+    });
+    std::fs::write(args.out.join(format!("{stem}.json")), serde_json::to_string(&json)?)?;
+    print!("{md}");
+    Ok(())
+}

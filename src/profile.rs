@@ -1,0 +1,173 @@
+//! The two named configurations of every sampling planner: the paper's, exactly, and the
+//! practical one that the CLI, the facade and the examples use when none is named.
+use crate::core::{EarlyStop, Problem, RrtStarConfig};
+use crate::{PlanError, PlannerKind, RescueRegion, SamplerOptions};
+use std::fmt;
+use std::str::FromStr;
+
+/// Which settings a plan uses.
+///
+/// - [`Profile::Paper`]: the paper's algorithm and numbers (§4.1): `η = 5`, `r_near = 7`,
+///   1 000 iterations whatever the map, corner-only sampling for Convex-Neural RRT*, no
+///   post-processing. Every reproduction table uses it.
+/// - [`Profile::Practical`] (the default): what makes the planners succeed and stay fast on
+///   any map; each ingredient and its measured effect is in docs/decisions.md
+///   ("Practical profile"). It is still sampling: it never calls LTA* or a graph search.
+///
+/// ```
+/// use cnrrt::{PlannerKind, Profile, Query, grid::OccupancyGrid, core::Point};
+/// assert_eq!(Profile::default(), Profile::Practical);
+/// assert_eq!("paper".parse::<Profile>().unwrap(), Profile::Paper);
+/// let raw = OccupancyGrid::new(224, 224).unwrap();
+/// let q = Query::new(raw, 2.0, Point::new(5.0, 5.0), Point::new(200.0, 200.0)).unwrap();
+/// let kind = PlannerKind::ConvexNeuralRrtStar;
+/// assert_eq!(Profile::Paper.config(kind, &q.problem), kind.paper_config());
+/// assert!(Profile::Practical.config(kind, &q.problem).extend_to_reachable);
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum Profile {
+    /// The paper's configuration, exactly.
+    Paper,
+    /// Reliable and fast on any map (docs/decisions.md).
+    #[default]
+    Practical,
+}
+
+/// The practical profile's numbers, all in one place so the harness can print and ablate
+/// them. [`Default`] is what [`Profile::Practical`] uses.
+///
+/// ```
+/// let k = cnrrt::PracticalSettings::default();
+/// assert!(k.uniform_share > 0.0 && k.uniform_share < 1.0);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PracticalSettings {
+    /// Step `η` per cell of the map's diagonal (the step is at least the paper's 5).
+    pub step_per_diagonal: f64,
+    /// `r_near` as a multiple of the step.
+    pub radius_per_step: f64,
+    /// Iterations per [`REFERENCE_DIAGONAL`] of start–goal distance (at least 1 000).
+    pub iterations_per_reference: f64,
+    /// Early stop: the window in iterations (plateau test of the paper, §3.6.1).
+    pub plateau_window: usize,
+    /// Early stop: the improvement below which the cost has levelled off, relative to the
+    /// start–goal distance.
+    pub plateau_relative: f64,
+    /// Convex-Neural RRT*: probability of a uniform sample instead of a corner (keeps
+    /// probabilistic completeness, as Neural RRT*'s uniform half does).
+    pub uniform_share: f64,
+    /// Convex-Neural RRT*: radius in cells of the disc around a drawn corner.
+    pub corner_jitter: f64,
+    /// Keep the reachable part of a blocked step ([`RrtStarConfig::extend_to_reachable`]).
+    pub extend_to_reachable: bool,
+    /// Shortcut the path ([`RrtStarConfig::shortcut`]).
+    pub shortcut: bool,
+    /// Pull the path taut ([`RrtStarConfig::tighten`]).
+    pub tighten: bool,
+    /// Convex-Neural RRT*: the rescue after this many iterations without a path.
+    pub rescue_after: Option<usize>,
+}
+
+/// The diagonal of the paper's 224×224 maps, in cells: budgets scale from it.
+pub const REFERENCE_DIAGONAL: f64 = 316.783_837_972_700_6; // 224·√2
+
+impl Default for PracticalSettings {
+    fn default() -> Self {
+        Self {
+            step_per_diagonal: 0.05,
+            radius_per_step: 1.5,
+            iterations_per_reference: 1000.0,
+            plateau_window: 150,
+            plateau_relative: 1e-4,
+            uniform_share: 0.1,
+            corner_jitter: 2.0,
+            extend_to_reachable: true,
+            shortcut: true,
+            tighten: true,
+            rescue_after: Some(50),
+        }
+    }
+}
+
+impl PracticalSettings {
+    /// The RRT* settings for `problem`: step and radius follow the map's diagonal, the
+    /// iteration budget the start–goal distance, the plateau test the distance too.
+    pub fn config(&self, problem: &Problem) -> RrtStarConfig {
+        let b = &problem.bounds;
+        let diagonal = (b.max.x - b.min.x).hypot(b.max.y - b.min.y);
+        let distance = (problem.goal - problem.start).norm();
+        let step = (self.step_per_diagonal * diagonal).max(5.0);
+        let scale = (distance.max(diagonal * 0.5) / REFERENCE_DIAGONAL).max(1.0);
+        RrtStarConfig {
+            step,
+            radius: self.radius_per_step * step,
+            max_iterations: (self.iterations_per_reference * scale).ceil() as usize,
+            early_stop: Some(EarlyStop {
+                window: self.plateau_window,
+                epsilon: self.plateau_relative * distance.max(1.0),
+            }),
+            shortcut: self.shortcut,
+            tighten: self.tighten,
+            extend_to_reachable: self.extend_to_reachable,
+            ..RrtStarConfig::paper()
+        }
+    }
+
+    /// The sampling probabilities: the paper's, plus the uniform share, the corner jitter and
+    /// the rescue on the predicted path region.
+    pub fn sampler_options(&self) -> SamplerOptions {
+        SamplerOptions {
+            uniform_share: self.uniform_share,
+            corner_jitter: self.corner_jitter,
+            rescue_after: self.rescue_after,
+            rescue_region: RescueRegion::PathRegion,
+            ..SamplerOptions::default()
+        }
+    }
+}
+
+impl Profile {
+    /// Both, paper first.
+    pub const ALL: [Profile; 2] = [Profile::Paper, Profile::Practical];
+
+    /// `paper` or `practical`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Profile::Paper => "paper",
+            Profile::Practical => "practical",
+        }
+    }
+
+    /// The RRT* settings of `kind` under this profile for `problem` (LTA* ignores them).
+    pub fn config(self, kind: PlannerKind, problem: &Problem) -> RrtStarConfig {
+        match self {
+            Profile::Paper => kind.paper_config(),
+            Profile::Practical => PracticalSettings::default().config(problem),
+        }
+    }
+
+    /// The sampling probabilities of the learned planners under this profile.
+    pub fn sampler_options(self) -> SamplerOptions {
+        match self {
+            Profile::Paper => SamplerOptions::default(),
+            Profile::Practical => PracticalSettings::default().sampler_options(),
+        }
+    }
+}
+
+impl fmt::Display for Profile {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl FromStr for Profile {
+    type Err = PlanError;
+    fn from_str(s: &str) -> Result<Self, PlanError> {
+        match s {
+            "paper" => Ok(Profile::Paper),
+            "practical" => Ok(Profile::Practical),
+            _ => Err(PlanError::UnknownProfile(s.to_string())),
+        }
+    }
+}
