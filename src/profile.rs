@@ -58,6 +58,10 @@ pub struct PracticalSettings {
     pub uniform_share: f64,
     /// Convex-Neural RRT*: radius in cells of the disc around a drawn corner.
     pub corner_jitter: f64,
+    /// Convex-Neural RRT*: probability of a corner near the newest node.
+    pub local_share: f64,
+    /// Convex-Neural RRT*: the radius of "near the newest node", in cells.
+    pub local_radius: f64,
     /// Keep the reachable part of a blocked step ([`RrtStarConfig::extend_to_reachable`]).
     pub extend_to_reachable: bool,
     /// Shortcut the path ([`RrtStarConfig::shortcut`]).
@@ -81,6 +85,8 @@ impl Default for PracticalSettings {
             plateau_relative: 1e-4,
             uniform_share: 0.1,
             corner_jitter: 2.0,
+            local_share: 0.2,
+            local_radius: 10.0,
             extend_to_reachable: true,
             shortcut: true,
             tighten: true,
@@ -119,6 +125,8 @@ impl PracticalSettings {
         SamplerOptions {
             uniform_share: self.uniform_share,
             corner_jitter: self.corner_jitter,
+            local_share: self.local_share,
+            local_radius: self.local_radius,
             rescue_after: self.rescue_after,
             rescue_region: RescueRegion::PathRegion,
             ..SamplerOptions::default()

@@ -69,7 +69,7 @@ fn query(set: &str, name: String, raw: OccupancyGrid, margin: f64, s: Point, g: 
 }
 
 /// `count` of the longest queries of `scen`, evenly spread over its last fifth (the highest
-/// buckets), as cell centres.
+/// buckets); a cell (x, y) is the point (x, y), its centre.
 pub fn longest_queries(scen: &[ScenarioEntry], count: usize) -> Vec<(Point, Point)> {
     let tail = &scen[scen.len() * 4 / 5..];
     let n = count.min(tail.len());
@@ -77,8 +77,8 @@ pub fn longest_queries(scen: &[ScenarioEntry], count: usize) -> Vec<(Point, Poin
         .map(|i| &tail[i * tail.len() / n])
         .map(|e| {
             (
-                Point::new(e.start.0 as f64 + 0.5, e.start.1 as f64 + 0.5),
-                Point::new(e.goal.0 as f64 + 0.5, e.goal.1 as f64 + 0.5),
+                Point::new(e.start.0 as f64, e.start.1 as f64),
+                Point::new(e.goal.0 as f64, e.goal.1 as f64),
             )
         })
         .collect()

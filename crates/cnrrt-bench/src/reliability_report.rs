@@ -60,6 +60,8 @@ pub fn apply_setting(settings: &mut PracticalSettings, assignment: &str) -> Resu
         "plateau_relative" => settings.plateau_relative = num()?,
         "uniform_share" => settings.uniform_share = num()?,
         "corner_jitter" => settings.corner_jitter = num()?,
+        "local_share" => settings.local_share = num()?,
+        "local_radius" => settings.local_radius = num()?,
         "extend_to_reachable" => settings.extend_to_reachable = flag()?,
         "shortcut" => settings.shortcut = flag()?,
         "tighten" => settings.tighten = flag()?,
@@ -87,6 +89,7 @@ pub fn ablations(base: &PracticalSettings) -> Vec<(String, PracticalSettings)> {
     vec![
         ("no uniform share".into(), PracticalSettings { uniform_share: 0.0, ..*base }),
         ("no corner jitter".into(), PracticalSettings { corner_jitter: 0.0, ..*base }),
+        ("no corners near the newest node".into(), PracticalSettings { local_share: 0.0, ..*base }),
         ("no reachable extension".into(), PracticalSettings { extend_to_reachable: false, ..*base }),
         ("no path-region rescue".into(), PracticalSettings { rescue_after: None, ..*base }),
         ("no shortcut or tightening".into(), PracticalSettings { shortcut: false, tighten: false, ..*base }),
@@ -97,7 +100,7 @@ pub fn ablations(base: &PracticalSettings) -> Vec<(String, PracticalSettings)> {
 
 fn settings_text(s: &PracticalSettings) -> String {
     format!(
-        "step = max(5, {} × map diagonal), r_near = {} × step, iterations = ⌈{} × max(1, max(distance, diagonal/2) / {:.1})⌉, early stop when the cost improves by less than {} × distance over {} iterations, uniform share {}, corner jitter {} cells, reachable extension {}, shortcut {}, tightening {}, path-region rescue after {}",
+        "step = max(5, {} × map diagonal), r_near = {} × step, iterations = ⌈{} × max(1, max(distance, diagonal/2) / {:.1})⌉, early stop when the cost improves by less than {} × distance over {} iterations, uniform share {}, corner jitter {} cells, corners within {} cells of the newest node with probability {}, reachable extension {}, shortcut {}, tightening {}, path-region rescue after {}",
         s.step_per_diagonal,
         s.radius_per_step,
         s.iterations_per_reference,
@@ -106,6 +109,8 @@ fn settings_text(s: &PracticalSettings) -> String {
         s.plateau_window,
         s.uniform_share,
         s.corner_jitter,
+        s.local_radius,
+        s.local_share,
         on_off(s.extend_to_reachable),
         on_off(s.shortcut),
         on_off(s.tighten),

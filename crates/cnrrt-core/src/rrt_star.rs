@@ -414,11 +414,10 @@ impl RrtStar {
         let mut best = best_of(&tree, &goal_parents);
         let mut first_solution = best.map(|_| 0);
         let mut trace: Vec<f64> = Vec::with_capacity(cfg.max_iterations.min(1 << 20));
-        let mut near: Vec<u32> = Vec::new();
-        let mut candidates: Vec<(f64, u32)> = Vec::new();
-        let mut stack: Vec<u32> = Vec::new();
+        let mut scratch = Scratch::default();
         let dyn_validity: &dyn Validity = &DynValidity(validity);
         let mut stop = StopReason::MaxIterations;
+        let (mut newest, mut since_growth) = (None, 0usize);
 
         // Solved before the first iteration (the start sees the goal within r_near).
         let iterations_to_run = if cfg.stop_at_first_solution && best.is_some() {
@@ -439,23 +438,29 @@ impl RrtStar {
                 validity: dyn_validity,
                 iteration: k,
                 best_cost: best.map(|b| b.0),
+                newest,
+                since_growth,
             };
             let target = if cfg.goal_bias > 0.0 && rng.chance(cfg.goal_bias) {
                 goal
             } else {
                 sampler.sample(&ctx, rng)
             };
-            if target.x.is_finite() && target.y.is_finite() {
+            let added = if target.x.is_finite() && target.y.is_finite() {
                 self.extend(
                     &mut tree,
                     target,
                     validity,
-                    &mut near,
-                    &mut candidates,
-                    &mut stack,
+                    &mut scratch,
                     &mut goal_parents,
                     &goal,
-                );
+                )
+            } else {
+                None
+            };
+            match added {
+                Some(p) => (newest, since_growth) = (Some(p), 0),
+                None => since_growth += 1,
             }
             best = best_of(&tree, &goal_parents);
             let cost = best.map_or(f64::INFINITY, |b| b.0);
@@ -521,39 +526,67 @@ impl RrtStar {
     }
 
     /// One extension toward `target`: steer, choose the cheapest valid parent among the near
-    /// nodes, insert, rewire, and try the goal.
+    /// nodes, insert, rewire, and try the goal. With [`RrtStarConfig::extend_to_reachable`],
+    /// a blocked step is not the end: the sample itself is tried (with the near nodes around
+    /// it as parents), then the reachable part of the step.
     #[allow(clippy::too_many_arguments)]
     fn extend<V: Validity + ?Sized>(
         &self,
         tree: &mut Tree,
         target: Point,
         validity: &V,
-        near: &mut Vec<u32>,
-        candidates: &mut Vec<(f64, u32)>,
-        stack: &mut Vec<u32>,
+        scratch: &mut Scratch,
         goal_parents: &mut Vec<u32>,
         goal: &Point,
-    ) {
+    ) -> Option<Point> {
         let cfg = &self.config;
         let nearest = tree.nearest(&target);
         let from = tree.points[nearest as usize];
         let d = nalgebra::distance(&from, &target);
         if d == 0.0 {
-            return; // already in the tree
+            return None; // already in the tree
         }
-        let mut new = if d <= cfg.step {
+        let step = if d <= cfg.step {
             target
         } else {
             from + (target - from) * (cfg.step / d)
         };
-        if cfg.extend_to_reachable && !validity.is_valid_segment(&from, &new) {
-            match reachable_prefix(&from, &new, validity) {
-                Some(p) => new = p,
-                None => return,
-            }
+        let mut insert = |p: Point, with: Option<u32>| {
+            self.insert(tree, p, with, validity, scratch, goal_parents, goal)
+        };
+        if let Some(p) = insert(step, Some(nearest)) {
+            return Some(p);
         }
-        if new == from || !validity.is_valid_point(&new) {
-            return;
+        if !cfg.extend_to_reachable {
+            return None;
+        }
+        if step != target
+            && let Some(p) = insert(target, None)
+        {
+            return Some(p);
+        }
+        let prefix = reachable_prefix(&from, &step, validity)?;
+        insert(prefix, Some(nearest))
+    }
+
+    /// Inserts `new` under the cheapest near node that sees it (`also` is a candidate too),
+    /// rewires, and records a goal connection; `None` when `new` is invalid, already a node, or
+    /// seen by no candidate.
+    #[allow(clippy::too_many_arguments)]
+    fn insert<V: Validity + ?Sized>(
+        &self,
+        tree: &mut Tree,
+        new: Point,
+        also: Option<u32>,
+        validity: &V,
+        scratch: &mut Scratch,
+        goal_parents: &mut Vec<u32>,
+        goal: &Point,
+    ) -> Option<Point> {
+        let cfg = &self.config;
+        if also.is_some_and(|n| tree.points[n as usize] == new) || !validity.is_valid_point(&new)
+        {
+            return None;
         }
         let radius = match cfg.shrinking_radius {
             Some(gamma) => {
@@ -562,9 +595,16 @@ impl RrtStar {
             }
             None => cfg.radius,
         };
+        let Scratch {
+            near,
+            candidates,
+            stack,
+        } = scratch;
         tree.near(&new, radius, near);
-        if !near.contains(&nearest) {
-            near.push(nearest);
+        if let Some(n) = also
+            && !near.contains(&n)
+        {
+            near.push(n);
         }
         // Choose parent: cheapest first, the first valid edge wins.
         candidates.clear();
@@ -575,12 +615,10 @@ impl RrtStar {
             )
         }));
         candidates.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
-        let Some(&(new_cost, parent)) = candidates
-            .iter()
-            .find(|(_, n)| validity.is_valid_segment(&tree.points[*n as usize], &new))
-        else {
-            return;
-        };
+        let &(new_cost, parent) = candidates.iter().find(|(_, n)| {
+            let p = tree.points[*n as usize];
+            p != new && validity.is_valid_segment(&p, &new)
+        })?;
         let id = tree.push(new, parent, new_cost);
         // Rewire: near nodes that are cheaper through the new node.
         for &n in near.iter() {
@@ -599,7 +637,16 @@ impl RrtStar {
         if nalgebra::distance(&new, goal) <= cfg.radius && validity.is_valid_segment(&new, goal) {
             goal_parents.push(id);
         }
+        Some(new)
     }
+}
+
+/// The buffers one extension reuses.
+#[derive(Default)]
+struct Scratch {
+    near: Vec<u32>,
+    candidates: Vec<(f64, u32)>,
+    stack: Vec<u32>,
 }
 
 /// Lets a generic `V: ?Sized` be seen as `&dyn Validity` by samplers.
