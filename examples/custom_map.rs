@@ -1,7 +1,7 @@
 //! The five planners on your own map.
 //!
 //! ```text
-//! cargo run --release --example custom_map -- MAP START_X,START_Y GOAL_X,GOAL_Y [MARGIN] [SEEDS]
+//! cargo run --release --example custom_map -- MAP START_X,START_Y GOAL_X,GOAL_Y [MARGIN] [SEEDS] [PROFILE]
 //! cargo run --release --example custom_map -- fixtures/movingai/Berlin_0_256.map 20,20 230,230 0
 //! ```
 //! MAP is a PNG/PGM (dark = occupied), a ROS map_server YAML or a Moving AI `.map`; x runs
@@ -24,7 +24,7 @@ fn xy(text: &str) -> Result<Point, Box<dyn Error>> {
 }
 
 fn run(args: &[String]) -> Result<(), Box<dyn Error>> {
-    let usage = "usage: custom_map MAP START_X,START_Y GOAL_X,GOAL_Y [MARGIN (2)] [SEEDS (10)]";
+    let usage = "usage: custom_map MAP START_X,START_Y GOAL_X,GOAL_Y [MARGIN (2)] [SEEDS (10)] [PROFILE (practical)]";
     let [map, start, goal, rest @ ..] = args else {
         return Err(usage.into());
     };
@@ -43,7 +43,11 @@ fn run(args: &[String]) -> Result<(), Box<dyn Error>> {
     let raw = cnrrt::grid::io::load_map(map)?;
     let query = cnrrt::Query::new(raw, margin, xy(start)?, xy(goal)?)?;
     let out = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/pictures/custom_map");
-    common::compare(map, &query, seeds, &out)
+    let profile = match rest.get(2) {
+        Some(p) => p.parse()?,
+        None => cnrrt::Profile::default(),
+    };
+    common::compare(map, &query, seeds, profile, &out)
 }
 
 fn main() -> ExitCode {

@@ -7,7 +7,7 @@ use std::process::ExitCode;
 fn main() -> ExitCode {
     let out = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/pictures/sparse_map");
     match common::fixture("sparse/map1.png")
-        .and_then(|q| common::compare("sparse/map1.png", &q, 10, &out))
+        .and_then(|q| common::compare("sparse/map1.png", &q, 10, common::profile_arg(1)?, &out))
     {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {

@@ -35,6 +35,23 @@ impl Default for GuidedOptions {
     }
 }
 
+impl crate::Profile {
+    /// The guidance options of this profile: the paper's threshold, no noise, and
+    /// [`crate::Profile::sampler_options`].
+    ///
+    /// ```
+    /// use cnrrt::{GuidedOptions, Profile};
+    /// assert_eq!(Profile::Paper.guided_options(), GuidedOptions::default());
+    /// assert!(Profile::Practical.guided_options().sampler.uniform_share > 0.0);
+    /// ```
+    pub fn guided_options(self) -> GuidedOptions {
+        GuidedOptions {
+            sampler: self.sampler_options(),
+            ..GuidedOptions::default()
+        }
+    }
+}
+
 /// The default [`GuidedOptions::corner_radius`], in cells (docs/decisions.md).
 pub const DEFAULT_CORNER_RADIUS: f64 = 0.0;
 

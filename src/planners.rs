@@ -1,7 +1,7 @@
 //! One call from a map to a path: pick a planner by name, give it the query (and, for the
 //! learned planners, a predicted region), get the common [`Solution`].
 use crate::core::{
-    ConfigError, ConvexHybrid, CornerSets, Informed, Jitter, Mixture, NearNewest, Neural, NeuralInformed,
+    ConfigError, ConvexHybrid, CornerSets, Informed, Jitter, Mixture, Neural, NeuralInformed,
     Point, Problem, ProblemError, Rescue, RrtStar, RrtStarConfig, Sampler, Solution, Uniform,
     Validity,
 };
@@ -261,11 +261,6 @@ pub struct SamplerOptions {
     /// Convex-Neural RRT*: a drawn corner is moved by a uniform offset in a disc of this
     /// radius, in cells ([`cnrrt_core::Jitter`]; 0 in the paper).
     pub corner_jitter: f64,
-    /// Convex-Neural RRT*: probability of drawing a corner near the tree's newest node
-    /// ([`cnrrt_core::NearNewest`]; 0 in the paper).
-    pub local_share: f64,
-    /// Convex-Neural RRT*: what "near" means for [`SamplerOptions::local_share`], in cells.
-    pub local_radius: f64,
 }
 
 /// What Convex-Neural RRT*'s rescue ([`SamplerOptions::rescue_after`]) draws from.
@@ -312,8 +307,6 @@ impl Default for SamplerOptions {
             rescue_region: RescueRegion::Uniform,
             uniform_share: 0.0,
             corner_jitter: 0.0,
-            local_share: 0.0,
-            local_radius: 10.0,
         }
     }
 }
@@ -335,7 +328,6 @@ impl SamplerOptions {
             ("alpha_pred", self.alpha_pred),
             ("rescue_share", self.rescue_share),
             ("uniform_share", self.uniform_share),
-            ("local_share", self.local_share),
         ] {
             if !(0.0..=1.0).contains(&value) {
                 return Err(ConfigError::Probability { name, value });
@@ -345,12 +337,6 @@ impl SamplerOptions {
             return Err(ConfigError::NonNegative {
                 name: "corner_jitter",
                 value: self.corner_jitter,
-            });
-        }
-        if !(self.local_radius.is_finite() && self.local_radius > 0.0) {
-            return Err(ConfigError::Positive {
-                name: "local_radius",
-                value: self.local_radius,
             });
         }
         Ok(())
@@ -454,10 +440,6 @@ pub(crate) fn plan_inner(
                 |c| mask.get(c.row, c.col) == Some(true),
                 &query.problem,
             );
-            let all_corners: Vec<Point> = corners
-                .iter()
-                .map(|c| OccupancyGrid::cell_center(c.row, c.col))
-                .collect();
             let hybrid = ConvexHybrid::new(
                 CornerSets::from(perturb(parts)?),
                 options.alpha_explore,
@@ -468,10 +450,6 @@ pub(crate) fn plan_inner(
             let mut sampler: Box<dyn Sampler + '_> = Box::new(hybrid);
             if options.corner_jitter > 0.0 {
                 sampler = Box::new(Jitter::new(sampler, options.corner_jitter)?);
-            }
-            if options.local_share > 0.0 {
-                let local = NearNewest::new(all_corners, options.local_radius)?;
-                sampler = Box::new(Mixture::new(local, sampler, options.local_share)?);
             }
             if options.uniform_share > 0.0 {
                 sampler = Box::new(Mixture::new(Uniform, sampler, options.uniform_share)?);

@@ -58,10 +58,6 @@ pub struct PracticalSettings {
     pub uniform_share: f64,
     /// Convex-Neural RRT*: radius in cells of the disc around a drawn corner.
     pub corner_jitter: f64,
-    /// Convex-Neural RRT*: probability of a corner near the newest node.
-    pub local_share: f64,
-    /// Convex-Neural RRT*: the radius of "near the newest node", in cells.
-    pub local_radius: f64,
     /// Keep the reachable part of a blocked step ([`RrtStarConfig::extend_to_reachable`]).
     pub extend_to_reachable: bool,
     /// Shortcut the path ([`RrtStarConfig::shortcut`]).
@@ -78,16 +74,14 @@ pub const REFERENCE_DIAGONAL: f64 = 316.783_837_972_700_6; // 224·√2
 impl Default for PracticalSettings {
     fn default() -> Self {
         Self {
-            step_per_diagonal: 0.05,
+            step_per_diagonal: 0.1,
             radius_per_step: 1.5,
-            iterations_per_reference: 1000.0,
+            iterations_per_reference: 8000.0,
             plateau_window: 150,
             plateau_relative: 1e-4,
-            uniform_share: 0.1,
+            uniform_share: 0.3,
             corner_jitter: 2.0,
-            local_share: 0.2,
-            local_radius: 10.0,
-            extend_to_reachable: true,
+            extend_to_reachable: false,
             shortcut: true,
             tighten: true,
             rescue_after: Some(50),
@@ -125,8 +119,6 @@ impl PracticalSettings {
         SamplerOptions {
             uniform_share: self.uniform_share,
             corner_jitter: self.corner_jitter,
-            local_share: self.local_share,
-            local_radius: self.local_radius,
             rescue_after: self.rescue_after,
             rescue_region: RescueRegion::PathRegion,
             ..SamplerOptions::default()

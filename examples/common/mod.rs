@@ -1,9 +1,10 @@
 //! What the `hard_map`, `sparse_map` and `custom_map` examples share: run the five planners
-//! of the paper on one query over ten seeds, print a table like the paper's Table 3, and draw
+//! of the paper on one query over ten seeds under a profile (practical unless `paper` is
+//! named), print a table like the paper's Table 3, and draw
 //! every planner's path.
 use cnrrt::core::Solution;
 use cnrrt::picture::{plan_picture, write_picture};
-use cnrrt::{GuidedOptions, PlannerKind, Query};
+use cnrrt::{PlannerKind, Profile, Query};
 use std::error::Error;
 use std::path::Path;
 
@@ -36,9 +37,25 @@ fn show(v: &[f64], digits: usize) -> String {
     })
 }
 
-/// Runs every planner `seeds` times on `query` with the paper's parameters, prints the table
-/// and writes `<out>/<planner>.svg` and `.png` of each planner's first run.
-pub fn compare(title: &str, query: &Query, seeds: u64, out: &Path) -> Result<(), Box<dyn Error>> {
+/// The profile named on the command line (`paper` or `practical`, after the example's own
+/// arguments at `position`); the practical profile when none is named.
+#[allow(dead_code)] // custom_map reads its own arguments
+pub fn profile_arg(position: usize) -> Result<Profile, Box<dyn Error>> {
+    Ok(match std::env::args().nth(position) {
+        Some(name) => name.parse()?,
+        None => Profile::default(),
+    })
+}
+
+/// Runs every planner `seeds` times on `query` under `profile`, prints the table and writes
+/// `<out>/<planner>.svg` and `.png` of each planner's first run.
+pub fn compare(
+    title: &str,
+    query: &Query,
+    seeds: u64,
+    profile: Profile,
+    out: &Path,
+) -> Result<(), Box<dyn Error>> {
     let predictor = cnrrt::load_predictor(None)?;
     std::fs::create_dir_all(out)?;
     println!(
@@ -52,14 +69,14 @@ pub fn compare(title: &str, query: &Query, seeds: u64, out: &Path) -> Result<(),
         query.problem.goal.y
     );
     println!(
-        "{seeds} seeds per planner, the paper's parameters; model {}\n",
+        "{seeds} seeds per planner, the {profile} profile; model {}\n",
         predictor.name()
     );
     println!("| planner | length (cells) | time (ms) | smoothness (rad) | success |");
     println!("|---|---|---|---|---|");
-    let options = GuidedOptions::default();
+    let options = profile.guided_options();
     for kind in PLANNERS {
-        let mut config = kind.paper_config();
+        let mut config = profile.config(kind, &query.problem);
         let runs = if kind == PlannerKind::LtaStar {
             1
         } else {

@@ -60,8 +60,6 @@ pub fn apply_setting(settings: &mut PracticalSettings, assignment: &str) -> Resu
         "plateau_relative" => settings.plateau_relative = num()?,
         "uniform_share" => settings.uniform_share = num()?,
         "corner_jitter" => settings.corner_jitter = num()?,
-        "local_share" => settings.local_share = num()?,
-        "local_radius" => settings.local_radius = num()?,
         "extend_to_reachable" => settings.extend_to_reachable = flag()?,
         "shortcut" => settings.shortcut = flag()?,
         "tighten" => settings.tighten = flag()?,
@@ -76,31 +74,42 @@ pub fn apply_setting(settings: &mut PracticalSettings, assignment: &str) -> Resu
     Ok(())
 }
 
-/// The practical profile with one ingredient off, for each ingredient: `(row name, settings)`.
+/// The switches of the ablation: a name and the settings with that one ingredient changed.
+fn switches(s: &PracticalSettings) -> Vec<(&'static str, PracticalSettings)> {
+    vec![
+        ("no uniform share", PracticalSettings { uniform_share: 0.0, ..*s }),
+        ("no corner jitter", PracticalSettings { corner_jitter: 0.0, ..*s }),
+        ("no path-region rescue", PracticalSettings { rescue_after: None, ..*s }),
+        ("with reachable extension", PracticalSettings { extend_to_reachable: true, ..*s }),
+        ("no shortcut or tightening", PracticalSettings { shortcut: false, tighten: false, ..*s }),
+        ("no tightening", PracticalSettings { tighten: false, ..*s }),
+    ]
+}
+
+/// The practical profile with one ingredient switched at a time, then the paper's budgets
+/// alone, then the same switches under the paper's budgets (where the budget no longer hides
+/// them): `(row name, settings)`.
 pub fn ablations(base: &PracticalSettings) -> Vec<(String, PracticalSettings)> {
     let paper_budget = PracticalSettings {
-        step_per_diagonal: 0.0,       // the step's floor, the paper's 5
-        radius_per_step: 7.0 / 5.0,   // the paper's r_near = 7
+        step_per_diagonal: 0.0,     // the step's floor, the paper's 5
+        radius_per_step: 7.0 / 5.0, // the paper's r_near = 7
         iterations_per_reference: 1000.0,
         plateau_window: 100,
         plateau_relative: 0.01,
         ..*base
     };
-    vec![
-        ("no uniform share".into(), PracticalSettings { uniform_share: 0.0, ..*base }),
-        ("no corner jitter".into(), PracticalSettings { corner_jitter: 0.0, ..*base }),
-        ("no corners near the newest node".into(), PracticalSettings { local_share: 0.0, ..*base }),
-        ("no reachable extension".into(), PracticalSettings { extend_to_reachable: false, ..*base }),
-        ("no path-region rescue".into(), PracticalSettings { rescue_after: None, ..*base }),
-        ("no shortcut or tightening".into(), PracticalSettings { shortcut: false, tighten: false, ..*base }),
-        ("no tightening".into(), PracticalSettings { tighten: false, ..*base }),
-        ("paper budgets (η 5, r 7, 1000 it.)".into(), paper_budget),
-    ]
+    let mut rows: Vec<(String, PracticalSettings)> =
+        switches(base).into_iter().map(|(n, s)| (n.to_string(), s)).collect();
+    rows.push(("paper budgets (η 5, r 7, 1000 it.)".into(), paper_budget));
+    for (name, s) in switches(&paper_budget).into_iter().take(4) {
+        rows.push((format!("paper budgets, {name}"), s));
+    }
+    rows
 }
 
 fn settings_text(s: &PracticalSettings) -> String {
     format!(
-        "step = max(5, {} × map diagonal), r_near = {} × step, iterations = ⌈{} × max(1, max(distance, diagonal/2) / {:.1})⌉, early stop when the cost improves by less than {} × distance over {} iterations, uniform share {}, corner jitter {} cells, corners within {} cells of the newest node with probability {}, reachable extension {}, shortcut {}, tightening {}, path-region rescue after {}",
+        "step = max(5, {} × map diagonal), r_near = {} × step, iterations = ⌈{} × max(1, max(distance, diagonal/2) / {:.1})⌉, early stop when the cost improves by less than {} × distance over {} iterations, uniform share {}, corner jitter {} cells, reachable extension {}, shortcut {}, tightening {}, path-region rescue after {}",
         s.step_per_diagonal,
         s.radius_per_step,
         s.iterations_per_reference,
@@ -109,8 +118,6 @@ fn settings_text(s: &PracticalSettings) -> String {
         s.plateau_window,
         s.uniform_share,
         s.corner_jitter,
-        s.local_radius,
-        s.local_share,
         on_off(s.extend_to_reachable),
         on_off(s.shortcut),
         on_off(s.tighten),
@@ -277,7 +284,7 @@ pub fn reliability(args: ReliabilityArgs) -> Result<(), Failure> {
         writeln!(md, "\n## {set}\n")?;
         writeln!(md, "{HEADER}")?;
         for v in &variants {
-            if v.label.contains(", no ") || v.label.contains(", paper budgets") {
+            if v.label.contains("(practical, ") {
                 continue;
             }
             let mine: Vec<&ReliabilityRun> = runs.iter().filter(|r| &r.set == set && r.variant == v.label).collect();

@@ -34,7 +34,7 @@ pub use rrt_star::{Control, EarlyStop, Progress, RrtStar, RrtStarConfig};
 pub use smooth::{reachable_prefix, shortcut_path, tighten_path};
 pub use sampler::{
     ConvexHybrid, CornerSets, Ellipse, Informed, MAX_TRIES, Mixture, Neural, NeuralInformed,
-    Jitter, NearNewest, PointSet, Rescue, SampleContext, Sampler, Uniform,
+    Jitter, PointSet, Rescue, SampleContext, Sampler, Uniform,
 };
 pub use solution::{Solution, StopReason};
 pub use validity::Validity;

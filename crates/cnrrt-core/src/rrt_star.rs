@@ -417,7 +417,6 @@ impl RrtStar {
         let mut scratch = Scratch::default();
         let dyn_validity: &dyn Validity = &DynValidity(validity);
         let mut stop = StopReason::MaxIterations;
-        let (mut newest, mut since_growth) = (None, 0usize);
 
         // Solved before the first iteration (the start sees the goal within r_near).
         let iterations_to_run = if cfg.stop_at_first_solution && best.is_some() {
@@ -438,15 +437,13 @@ impl RrtStar {
                 validity: dyn_validity,
                 iteration: k,
                 best_cost: best.map(|b| b.0),
-                newest,
-                since_growth,
             };
             let target = if cfg.goal_bias > 0.0 && rng.chance(cfg.goal_bias) {
                 goal
             } else {
                 sampler.sample(&ctx, rng)
             };
-            let added = if target.x.is_finite() && target.y.is_finite() {
+            if target.x.is_finite() && target.y.is_finite() {
                 self.extend(
                     &mut tree,
                     target,
@@ -454,13 +451,7 @@ impl RrtStar {
                     &mut scratch,
                     &mut goal_parents,
                     &goal,
-                )
-            } else {
-                None
-            };
-            match added {
-                Some(p) => (newest, since_growth) = (Some(p), 0),
-                None => since_growth += 1,
+                );
             }
             best = best_of(&tree, &goal_parents);
             let cost = best.map_or(f64::INFINITY, |b| b.0);

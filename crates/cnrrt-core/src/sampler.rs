@@ -14,10 +14,6 @@ pub struct SampleContext<'a> {
     pub iteration: usize,
     /// The best path cost so far, `None` before the first solution.
     pub best_cost: Option<f64>,
-    /// The node the last successful extension added (`None` before the first).
-    pub newest: Option<Point>,
-    /// Iterations since the tree last grew (0 right after a new node).
-    pub since_growth: usize,
 }
 
 /// A source of RRT* targets. One required method; the planner owns the random stream, so a
@@ -79,7 +75,7 @@ fn check_probability(name: &'static str, value: f64) -> Result<f64, ConfigError>
 /// }
 /// let bounds = Bounds::new(Point::new(0.0, 0.0), Point::new(10.0, 5.0)).unwrap();
 /// let problem = Problem::new(Point::new(1.0, 1.0), Point::new(9.0, 4.0), bounds).unwrap();
-/// let ctx = SampleContext { problem: &problem, validity: &Open, iteration: 0, best_cost: None, newest: None, since_growth: 0 };
+/// let ctx = SampleContext { problem: &problem, validity: &Open, iteration: 0, best_cost: None };
 /// let p = Uniform.sample(&ctx, &mut SeededRng::new(1));
 /// assert!(bounds.contains(&p));
 /// ```
@@ -194,7 +190,7 @@ impl Ellipse {
 /// # }
 /// let bounds = Bounds::new(Point::new(0.0, 0.0), Point::new(100.0, 100.0)).unwrap();
 /// let problem = Problem::new(Point::new(10.0, 50.0), Point::new(90.0, 50.0), bounds).unwrap();
-/// let ctx = SampleContext { problem: &problem, validity: &Open, iteration: 10, best_cost: Some(100.0), newest: None, since_growth: 0 };
+/// let ctx = SampleContext { problem: &problem, validity: &Open, iteration: 10, best_cost: Some(100.0) };
 /// let p = Informed.sample(&ctx, &mut SeededRng::new(3));
 /// assert!(Ellipse::new(problem.start, problem.goal, 100.0).unwrap().contains(&p));
 /// ```
@@ -591,7 +587,7 @@ impl Sampler for ConvexHybrid {
 /// # }
 /// let bounds = Bounds::new(Point::new(0.0, 0.0), Point::new(20.0, 20.0)).unwrap();
 /// let problem = Problem::new(Point::new(1.0, 1.0), Point::new(19.0, 19.0), bounds).unwrap();
-/// let ctx = SampleContext { problem: &problem, validity: &Open, iteration: 0, best_cost: None, newest: None, since_growth: 0 };
+/// let ctx = SampleContext { problem: &problem, validity: &Open, iteration: 0, best_cost: None };
 /// let corner = Point::new(10.0, 10.0);
 /// let s = Jitter::new(PointSet::new(vec![corner]), 2.0).unwrap();
 /// let p = s.sample(&ctx, &mut SeededRng::new(4));
@@ -639,84 +635,5 @@ impl<S: Sampler> Sampler for Jitter<S> {
             }
         }
         p
-    }
-}
-
-/// A point of a finite set within `radius` of the tree's newest node
-/// ([`SampleContext::newest`]), uniformly among those (the node's own position excluded);
-/// uniform over the whole set when none is that close or the tree has not grown yet, and
-/// [`Uniform`] when the set is empty.
-///
-/// Why: corners come in chains along an obstacle's boundary, and a passage one or two cells
-/// wide is crossed only by short axis-aligned moves from one corner to the next. A global
-/// draw reaches the next corner of a chain with probability one in the number of corners;
-/// drawing near the newest node makes the tree follow the chain (docs/decisions.md,
-/// "Practical profile").
-///
-/// ```
-/// use cnrrt_core::{Bounds, NearNewest, Point, Problem, SampleContext, Sampler, SeededRng, Validity};
-/// # struct Open;
-/// # impl Validity for Open {
-/// #     fn is_valid_point(&self, _: &Point) -> bool { true }
-/// #     fn is_valid_segment(&self, _: &Point, _: &Point) -> bool { true }
-/// # }
-/// let bounds = Bounds::new(Point::new(0.0, 0.0), Point::new(100.0, 100.0)).unwrap();
-/// let problem = Problem::new(Point::new(1.0, 1.0), Point::new(99.0, 99.0), bounds).unwrap();
-/// let corners = vec![Point::new(10.0, 10.0), Point::new(12.0, 10.0), Point::new(90.0, 90.0)];
-/// let s = NearNewest::new(corners, 5.0).unwrap();
-/// let ctx = SampleContext { problem: &problem, validity: &Open, iteration: 3, best_cost: None,
-///     newest: Some(Point::new(10.0, 10.0)), since_growth: 0 };
-/// assert_eq!(s.sample(&ctx, &mut SeededRng::new(1)), Point::new(12.0, 10.0));
-/// assert!(NearNewest::new(vec![], 0.0).is_err());
-/// ```
-#[derive(Clone, Debug, PartialEq)]
-pub struct NearNewest {
-    /// Sorted by `x`, so the candidates lie in one contiguous run found by bisection.
-    points: Vec<Point>,
-    radius: f64,
-}
-
-impl NearNewest {
-    /// `radius` must be finite and positive. Non-finite points are dropped.
-    pub fn new(mut points: Vec<Point>, radius: f64) -> Result<Self, ConfigError> {
-        if !(radius.is_finite() && radius > 0.0) {
-            return Err(ConfigError::Positive {
-                name: "near-newest radius",
-                value: radius,
-            });
-        }
-        points.retain(|p| p.x.is_finite() && p.y.is_finite());
-        points.sort_by(|a, b| a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y)));
-        Ok(Self { points, radius })
-    }
-
-    /// The indices of the points within `radius` of `centre`, other than `centre` itself.
-    fn near(&self, centre: &Point) -> impl Iterator<Item = usize> + '_ {
-        let lo = self.points.partition_point(|p| p.x < centre.x - self.radius);
-        let hi = self.points.partition_point(|p| p.x <= centre.x + self.radius);
-        let r2 = self.radius * self.radius;
-        let c = *centre;
-        (lo..hi).filter(move |&i| {
-            let d = self.points[i] - c;
-            let d2 = d.x * d.x + d.y * d.y;
-            d2 <= r2 && d2 > 0.0
-        })
-    }
-}
-
-impl Sampler for NearNewest {
-    fn sample(&self, ctx: &SampleContext<'_>, rng: &mut SeededRng) -> Point {
-        if self.points.is_empty() {
-            return Uniform.sample(ctx, rng);
-        }
-        if let Some(newest) = ctx.newest {
-            let count = self.near(&newest).count();
-            if count > 0 {
-                let k = rng.index(count);
-                let i = self.near(&newest).nth(k).expect("k < count");
-                return self.points[i];
-            }
-        }
-        self.points[rng.index(self.points.len())]
     }
 }

@@ -85,9 +85,9 @@ pub fn shortcut_path<V: Validity + ?Sized>(path: &[Point], validity: &V) -> Vec<
 /// Pulls a valid path taut: up to `rounds` times, every interior waypoint `b` between `a`
 /// and `c` is replaced by the two points `b + t(a − b)` and `b + t(c − b)` for the largest
 /// `t` (by bisection) whose connecting segment is valid, then the path is shortcut again.
-/// Each cut replaces two sides of a triangle by the third, so the path never gets longer and
-/// stays valid (the new pieces lie on valid segments or were checked); waypoints slide
-/// toward the obstacle corners they wrap. It stops early once a round gains less than 10⁻³.
+/// Each cut replaces two sides of a triangle by the third, so the path never gets longer; a
+/// round is kept only when every segment of its result checks valid, so a valid path stays
+/// valid; waypoints slide toward the obstacle corners they wrap. It stops early once a round gains less than 10⁻³.
 ///
 /// This is local: it keeps the path's way around each obstacle (it does not search), which is
 /// why the practical profile still needs RRT* to find a good way.
@@ -148,6 +148,12 @@ pub fn tighten_path<V: Validity + ?Sized>(
         }
         out.push(path[path.len() - 1]);
         let next = shortcut_path(&out, validity);
+        // The new pieces lie on valid segments in exact arithmetic, but a rounded cut point
+        // can land on a cell's boundary where the original segment only grazed it: accept a
+        // round only when every segment checks.
+        if !next.windows(2).all(|w| validity.is_valid_segment(&w[0], &w[1])) {
+            break;
+        }
         let gained = before - path_length(&next);
         if gained >= 0.0 {
             path = next;

@@ -25,8 +25,6 @@ fn ctx<'a>(problem: &'a Problem, best: Option<f64>) -> SampleContext<'a> {
         problem,
         validity: &Disc,
         iteration: 0,
-        newest: None,
-        since_growth: 0,
         best_cost: best,
     }
 }
