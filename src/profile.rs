@@ -44,8 +44,13 @@ pub enum Profile {
 pub struct PracticalSettings {
     /// Step `η` per cell of the map's diagonal (the step is at least the paper's 5).
     pub step_per_diagonal: f64,
-    /// `r_near` as a multiple of the step.
+    /// `r_near` as a multiple of the step (its largest value, see `shrink_factor`).
     pub radius_per_step: f64,
+    /// Shrink `r_near` as `min(r_near, γ·√(ln n / n))` (Karaman and Frazzoli) with
+    /// `γ = shrink_factor · 2·√(3/2)·√(area / π)`, the asymptotic-optimality bound for the
+    /// map's area; `None` keeps `r_near` fixed. It keeps the near sets at `O(log n)` nodes, so
+    /// a query whose goal is unreachable ends in milliseconds, not seconds.
+    pub shrink_factor: Option<f64>,
     /// Iterations per [`REFERENCE_DIAGONAL`] of start–goal distance (at least 1 000).
     pub iterations_per_reference: f64,
     /// Early stop: the window in iterations (plateau test of the paper, §3.6.1).
@@ -76,6 +81,7 @@ impl Default for PracticalSettings {
         Self {
             step_per_diagonal: 0.1,
             radius_per_step: 1.5,
+            shrink_factor: Some(1.0),
             iterations_per_reference: 8000.0,
             plateau_window: 150,
             plateau_relative: 1e-4,
@@ -101,6 +107,10 @@ impl PracticalSettings {
         RrtStarConfig {
             step,
             radius: self.radius_per_step * step,
+            shrinking_radius: self.shrink_factor.map(|f| {
+                let area = (b.max.x - b.min.x) * (b.max.y - b.min.y);
+                f * 2.0 * 1.5f64.sqrt() * (area / std::f64::consts::PI).sqrt()
+            }),
             max_iterations: (self.iterations_per_reference * scale).ceil() as usize,
             early_stop: Some(EarlyStop {
                 window: self.plateau_window,

@@ -184,7 +184,8 @@ enum Command {
         /// Seed of the first problem.
         #[arg(long, default_value_t = 900_000)]
         first_seed: u64,
-        /// Iterations per sampling planner.
+        /// Iterations per sampling planner under the paper profile (the practical profile
+        /// derives its own budget from each problem).
         #[arg(long, default_value_t = 500)]
         iterations: usize,
         /// Output folder.
@@ -347,7 +348,9 @@ fn stress(
          beyond the margin (unreachable unless the start is inside); masks for the learned planners: empty, everything, 10 % \
          random cells, or a band along the start–goal line. Invariants and the independent \
          grid search: `crates/cnrrt-bench/src/stress.rs`. A smaller slice runs in CI \
-         (`crates/cnrrt-bench/tests/stress.rs`).\n\n",
+         (`crates/cnrrt-bench/tests/stress.rs`). Every planner runs under the paper profile \
+         (with the iteration budget above), and every sampling planner again under the \
+         practical profile (its own budgets, docs/decisions.md).\n\n",
     );
     md.push_str("| density | margin | problems | solvable (grid search) |");
     for (k, profile) in &planners {

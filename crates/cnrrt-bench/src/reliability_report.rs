@@ -55,6 +55,12 @@ pub fn apply_setting(settings: &mut PracticalSettings, assignment: &str) -> Resu
     match name {
         "step_per_diagonal" => settings.step_per_diagonal = num()?,
         "radius_per_step" => settings.radius_per_step = num()?,
+        "shrink_factor" => {
+            settings.shrink_factor = match value {
+                "none" => None,
+                _ => Some(num()?),
+            }
+        }
         "iterations_per_reference" => settings.iterations_per_reference = num()?,
         "plateau_window" => settings.plateau_window = num()? as usize,
         "plateau_relative" => settings.plateau_relative = num()?,
@@ -83,6 +89,7 @@ fn switches(s: &PracticalSettings) -> Vec<(&'static str, PracticalSettings)> {
         ("with reachable extension", PracticalSettings { extend_to_reachable: true, ..*s }),
         ("no shortcut or tightening", PracticalSettings { shortcut: false, tighten: false, ..*s }),
         ("no tightening", PracticalSettings { tighten: false, ..*s }),
+        ("fixed r_near", PracticalSettings { shrink_factor: None, ..*s }),
     ]
 }
 
@@ -93,6 +100,7 @@ pub fn ablations(base: &PracticalSettings) -> Vec<(String, PracticalSettings)> {
     let paper_budget = PracticalSettings {
         step_per_diagonal: 0.0,     // the step's floor, the paper's 5
         radius_per_step: 7.0 / 5.0, // the paper's r_near = 7
+        shrink_factor: None,
         iterations_per_reference: 1000.0,
         plateau_window: 100,
         plateau_relative: 0.01,
@@ -109,9 +117,10 @@ pub fn ablations(base: &PracticalSettings) -> Vec<(String, PracticalSettings)> {
 
 fn settings_text(s: &PracticalSettings) -> String {
     format!(
-        "step = max(5, {} × map diagonal), r_near = {} × step, iterations = ⌈{} × max(1, max(distance, diagonal/2) / {:.1})⌉, early stop when the cost improves by less than {} × distance over {} iterations, uniform share {}, corner jitter {} cells, reachable extension {}, shortcut {}, tightening {}, path-region rescue after {}",
+        "step = max(5, {} × map diagonal), r_near = {} × step{}, iterations = ⌈{} × max(1, max(distance, diagonal/2) / {:.1})⌉, early stop when the cost improves by less than {} × distance over {} iterations, uniform share {}, corner jitter {} cells, reachable extension {}, shortcut {}, tightening {}, path-region rescue after {}",
         s.step_per_diagonal,
         s.radius_per_step,
+        s.shrink_factor.map_or(String::new(), |f| format!(" shrinking as γ·√(ln n / n) with γ = {f} × 2·√1.5·√(area/π)")),
         s.iterations_per_reference,
         cnrrt::REFERENCE_DIAGONAL,
         s.plateau_relative,

@@ -244,6 +244,8 @@ fn plan_prints_the_spec_json_and_is_reproducible() {
             "206,116",
             "--planner",
             "rrt-star",
+            "--profile",
+            "paper",
             "--seed",
             seed,
             "--json",
@@ -259,6 +261,7 @@ fn plan_prints_the_spec_json_and_is_reproducible() {
     let keys: Vec<&str> = v.as_object().unwrap().keys().map(String::as_str).collect();
     let mut expected = vec![
         "planner",
+        "profile",
         "map",
         "margin",
         "seed",
@@ -277,6 +280,7 @@ fn plan_prints_the_spec_json_and_is_reproducible() {
     keys_sorted.sort();
     assert_eq!(keys_sorted, expected);
     assert_eq!(v["planner"], "rrt-star");
+    assert_eq!(v["profile"], "paper");
     assert_eq!(v["margin"], 2.0);
     assert_eq!(v["seed"], 3);
     assert_eq!(v["iterations"], 1000);
@@ -316,6 +320,28 @@ fn plan_prints_the_spec_json_and_is_reproducible() {
     ]);
     let s: serde_json::Value = serde_json::from_slice(&short.stdout).unwrap();
     assert_eq!(s["iterations"], 50);
+    // No profile named: the practical one, valid, reproducible, and within 5 % of the LTA*
+    // optimum (the paper profile's RRT* is typically 20–30 % above it).
+    let practical = || {
+        let out = cnrrt(&[
+            "plan", "--map", &map, "--start", "82,26", "--goal", "206,116", "--planner",
+            "rrt-star", "--seed", "3", "--json",
+        ]);
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        serde_json::from_slice::<serde_json::Value>(&out.stdout).unwrap()
+    };
+    let p = practical();
+    assert_eq!(p["profile"], "practical");
+    assert_eq!(p["success"], true);
+    let p_path = json_path(&p["path"]);
+    assert!(cnrrt_grid::reference::is_valid_path_brute_force(&planning, &p_path));
+    let lta = cnrrt(&[
+        "plan", "--map", &map, "--start", "82,26", "--goal", "206,116", "--planner", "lta-star",
+        "--json",
+    ]);
+    let lta: serde_json::Value = serde_json::from_slice(&lta.stdout).unwrap();
+    assert!(p["length"].as_f64().unwrap() <= 1.05 * lta["length"].as_f64().unwrap());
+    assert_eq!(practical()["path"], p["path"]);
 }
 
 #[test]
