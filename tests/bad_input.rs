@@ -150,6 +150,10 @@ fn bad_settings_are_typed_errors_for_every_planner() {
                     rescue_share: v,
                     ..defaults
                 },
+                SamplerOptions {
+                    uniform_share: v,
+                    ..defaults
+                },
             ] {
                 let e = run(&paper, &options).unwrap_err();
                 assert!(
@@ -158,6 +162,18 @@ fn bad_settings_are_typed_errors_for_every_planner() {
                 );
                 message(e, &["[0, 1]"]);
             }
+        }
+        for v in [-1.0, f64::NAN, f64::INFINITY] {
+            let jitter = SamplerOptions {
+                corner_jitter: v,
+                ..defaults
+            };
+            let e = run(&paper, &jitter).unwrap_err();
+            assert!(
+                matches!(e, PlanError::Config(ConfigError::NonNegative { .. })),
+                "{kind}: {e}"
+            );
+            message(e, &["corner_jitter"]);
         }
     }
     let small = Mask::from_fn(4, 4, |_, _| true).unwrap();
