@@ -9,7 +9,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let kind: PlannerKind = "convex-neural-rrt-star".parse()?;
     let profile = Profile::default(); // practical; Profile::Paper for the paper's numbers
     let config = profile.config(kind, &query.problem);
-    let s = cnrrt::plan_guided(kind, &query, &predictor, &profile.guided_options(), &config, 1)?;
+    let s = cnrrt::plan_guided(
+        kind,
+        &query,
+        &predictor,
+        &profile.guided_options(),
+        &config,
+        1,
+    )?;
     println!(
         "{kind}: success {}, length {:.1} cells, {:.1} ms",
         s.is_success(),

@@ -1,6 +1,7 @@
 """OMPL's RRTstar, InformedRRTstar and BITstar on the 18 fixture problems, with cnrrt's
-validity rule ported exactly (SPEC.md: a segment is valid when every cell whose closed square
-the closed segment touches is free; exact rational arithmetic), side by side with cnrrt.
+validity rule ported exactly (docs/conventions.md: a segment is valid when every cell whose
+closed square the closed segment touches is free; exact rational arithmetic), side by side
+with cnrrt.
 
     scripts/ompl-peer.sh            # creates .venv-ompl, builds cnrrt, runs this, writes
                                     # docs/results/ompl-peer.md and .json
@@ -49,7 +50,7 @@ def read_pgm(path: Path) -> np.ndarray:
 
 
 class Grid:
-    """The SPEC validity rule on an inflated occupancy grid (cell (r, c) centred at x=c, y=r)."""
+    """The validity rule (docs/conventions.md) on an inflated grid (cell (r, c) centred at x=c, y=r)."""
 
     def __init__(self, occupied: np.ndarray):
         self.occ = occupied
@@ -269,7 +270,7 @@ def main():
         "come from `docs/results/paper-tables.json`, made by `cnrrt-bench paper`).\n",
         f"OMPL {getattr(ob, '__version__', '2.0.1')} (PyPI `ompl`), Python {sys.version.split()[0]}; "
         f"{args.seeds} seeds per planner, map and budget; OMPL's range set to η = 5, other settings OMPL's defaults. "
-        "The validity rule is cnrrt's (SPEC.md), ported to Python with exact rational arithmetic, "
+        "The validity rule is cnrrt's (docs/conventions.md), ported to Python with exact rational arithmetic, "
         "as OMPL's state validity checker and motion validator; every returned path is re-checked "
         "and must start and end exactly at start and goal.\n",
         f"**Fairness.** OMPL's validity callback runs in Python: one motion check costs "

@@ -11,7 +11,8 @@ use std::fmt;
 use std::str::FromStr;
 use std::time::Instant;
 
-/// The planners of the paper (and Informed RRT*), by their SPEC names.
+/// The planners of the paper (and Informed RRT*), by their names in docs/conventions.md
+/// ("The command-line contract").
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum PlannerKind {
     /// Classical RRT* (uniform sampling).
@@ -39,7 +40,7 @@ impl PlannerKind {
         PlannerKind::LtaStar,
     ];
 
-    /// The SPEC name (`rrt-star`, `convex-neural-rrt-star`, …).
+    /// The planner's name in docs/conventions.md (`rrt-star`, `convex-neural-rrt-star`, …).
     pub fn name(self) -> &'static str {
         match self {
             PlannerKind::RrtStar => "rrt-star",

@@ -22,7 +22,7 @@ use std::str::FromStr;
 /// let q = Query::new(raw, 2.0, Point::new(5.0, 5.0), Point::new(200.0, 200.0)).unwrap();
 /// let kind = PlannerKind::ConvexNeuralRrtStar;
 /// assert_eq!(Profile::Paper.config(kind, &q.problem), kind.paper_config());
-/// assert!(Profile::Practical.config(kind, &q.problem).extend_to_reachable);
+/// assert!(Profile::Practical.config(kind, &q.problem).tighten);
 /// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum Profile {

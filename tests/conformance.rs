@@ -1,6 +1,6 @@
 //! The conformance harness: every RRT*-family planner on every fixture map, each run checked
-//! with tools independent of the planner (SPEC.md's validity rule by brute force, the metrics
-//! recomputed, the trace's monotonicity, determinism).
+//! with tools independent of the planner (the validity rule of docs/conventions.md by brute
+//! force, the metrics recomputed, the trace's monotonicity, determinism).
 use cnrrt::core::{Point, Solution, path_length, path_smoothness};
 use cnrrt::corners::generate::Scenario;
 use cnrrt::grid::{Mask, OccupancyGrid, io, reference};

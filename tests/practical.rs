@@ -7,14 +7,27 @@ use cnrrt::grid::{Mask, OccupancyGrid, reference};
 use cnrrt::{PlannerKind, PracticalSettings, Profile, Query, plan, plan_with_options};
 
 fn lta_length(q: &Query) -> f64 {
-    plan(PlannerKind::LtaStar, q, None, &PlannerKind::LtaStar.paper_config(), 0)
-        .unwrap()
-        .length
+    plan(
+        PlannerKind::LtaStar,
+        q,
+        None,
+        &PlannerKind::LtaStar.paper_config(),
+        0,
+    )
+    .unwrap()
+    .length
 }
 
 /// The training label's shape: the LTA* waypoints grown by 6 cells (an oracle prediction).
 fn label(q: &Query) -> Mask {
-    let s = plan(PlannerKind::LtaStar, q, None, &PlannerKind::LtaStar.paper_config(), 0).unwrap();
+    let s = plan(
+        PlannerKind::LtaStar,
+        q,
+        None,
+        &PlannerKind::LtaStar.paper_config(),
+        0,
+    )
+    .unwrap();
     let (w, h) = (q.planning.width(), q.planning.height());
     Mask::from_fn(w, h, |r, c| {
         s.path
@@ -46,7 +59,10 @@ fn the_paper_profile_is_the_paper_configuration() {
     for kind in PlannerKind::ALL {
         assert_eq!(Profile::Paper.config(kind, &q.problem), kind.paper_config());
     }
-    assert_eq!(Profile::Paper.sampler_options(), cnrrt::SamplerOptions::default());
+    assert_eq!(
+        Profile::Paper.sampler_options(),
+        cnrrt::SamplerOptions::default()
+    );
     assert_eq!(Profile::default(), Profile::Practical);
 }
 
@@ -139,7 +155,10 @@ fn the_reachable_prefix_ends_at_the_first_obstacle() {
             }
         }
     }
-    assert!(blocked > 50, "{blocked} blocked segments: the test exercised too little");
+    assert!(
+        blocked > 50,
+        "{blocked} blocked segments: the test exercised too little"
+    );
 }
 
 /// The stall of a corner-only sampler behind long thin walls: with the exact answer as the
@@ -180,7 +199,10 @@ fn the_practical_profile_crosses_thin_walls_with_the_label_as_mask() {
         }
     }
     assert_eq!(practical_ok, runs);
-    assert!(paper_ok < runs, "the paper profile never stalled: the test shows nothing");
+    assert!(
+        paper_ok < runs,
+        "the paper profile never stalled: the test shows nothing"
+    );
 }
 
 /// Every sampling planner under the practical profile on mazes and rooms: valid, close to
@@ -192,13 +214,23 @@ fn every_sampling_planner_is_reliable_and_deterministic_in_practice() {
     for q in &queries {
         let mask = label(q);
         let optimum = lta_length(q);
-        for kind in PlannerKind::ALL.into_iter().filter(|&k| k != PlannerKind::LtaStar) {
+        for kind in PlannerKind::ALL
+            .into_iter()
+            .filter(|&k| k != PlannerKind::LtaStar)
+        {
             let options = Profile::Practical.sampler_options();
             let config = Profile::Practical.config(kind, &q.problem);
             let s = plan_with_options(kind, q, Some(&mask), &options, &config, 3).unwrap();
             assert!(s.is_success(), "{kind}");
-            assert!(reference::is_valid_path_brute_force(&q.planning, &s.path), "{kind}");
-            assert!(s.length <= 1.05 * optimum, "{kind}: {} vs {optimum}", s.length);
+            assert!(
+                reference::is_valid_path_brute_force(&q.planning, &s.path),
+                "{kind}"
+            );
+            assert!(
+                s.length <= 1.05 * optimum,
+                "{kind}: {} vs {optimum}",
+                s.length
+            );
             let again = plan_with_options(kind, q, Some(&mask), &options, &config, 3).unwrap();
             assert_eq!(again.path, s.path, "{kind}");
         }
@@ -213,8 +245,15 @@ fn unreachable_goals_end_cleanly_under_the_practical_profile() {
     let mask = Mask::from_fn(80, 60, |r, _| r == 30).unwrap();
     for kind in PlannerKind::ALL {
         let config = Profile::Practical.config(kind, &q.problem);
-        let s = plan_with_options(kind, &q, Some(&mask), &Profile::Practical.sampler_options(), &config, 1)
-            .unwrap();
+        let s = plan_with_options(
+            kind,
+            &q,
+            Some(&mask),
+            &Profile::Practical.sampler_options(),
+            &config,
+            1,
+        )
+        .unwrap();
         assert!(!s.is_success(), "{kind}");
         if kind != PlannerKind::LtaStar {
             assert!(s.iterations <= config.max_iterations);

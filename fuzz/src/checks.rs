@@ -67,9 +67,9 @@ pub struct PlanInput {
 /// A plan call on an arbitrary small grid: arbitrary cells, margin, start, goal (NaN and
 /// infinities included), planner, settings and mask. Whatever the input, the call returns a
 /// typed error or a solution; a solution's path, when there is one, is valid under the
-/// brute-force reference of SPEC.md's rule, starts at the start and ends at the goal; and
-/// LTA* finds a path exactly when the goal's cell is 4-connected to the start's (SPEC's rule
-/// joins exactly those cells) for endpoints at cell centres.
+/// brute-force reference of the validity rule (docs/conventions.md), starts at the start and
+/// ends at the goal; and LTA* finds a path exactly when the goal's cell is 4-connected to the
+/// start's (the validity rule joins exactly those cells) for endpoints at cell centres.
 pub fn plan_small_grid(bytes: &[u8]) {
     let Ok(input) = PlanInput::arbitrary_take_rest(Unstructured::new(bytes)) else {
         return;

@@ -145,7 +145,7 @@ pub struct Run {
     pub map: String,
     /// Its density.
     pub density: Density,
-    /// The planner (serialised by its SPEC name).
+    /// The planner (serialised by its name, docs/conventions.md "The command-line contract").
     #[serde(serialize_with = "planner_name")]
     pub planner: PlannerKind,
     /// The seed.
@@ -277,7 +277,7 @@ impl Stat {
 /// The summary of one planner over a set of runs.
 #[derive(Clone, Debug, Serialize)]
 pub struct Summary {
-    /// The planner's SPEC name.
+    /// The planner's name (docs/conventions.md "The command-line contract").
     pub planner: String,
     /// Runs summarised.
     pub runs: usize,

@@ -155,7 +155,11 @@ enum Command {
         #[arg(long)]
         only: Option<String>,
         /// Planners (comma-separated names).
-        #[arg(long, default_value = "rrt-star,neural-rrt-star,neural-informed-rrt-star,convex-neural-rrt-star", value_delimiter = ',')]
+        #[arg(
+            long,
+            default_value = "rrt-star,neural-rrt-star,neural-informed-rrt-star,convex-neural-rrt-star",
+            value_delimiter = ','
+        )]
         planners: Vec<PlannerKind>,
         /// Profiles (comma-separated: paper, practical).
         #[arg(long, default_value = "paper,practical", value_delimiter = ',')]

@@ -56,7 +56,14 @@ fn fail(path: &Path, reason: impl ToString) -> BenchError {
     }
 }
 
-fn query(set: &str, name: String, raw: OccupancyGrid, margin: f64, s: Point, g: Point) -> Result<SetProblem, BenchError> {
+fn query(
+    set: &str,
+    name: String,
+    raw: OccupancyGrid,
+    margin: f64,
+    s: Point,
+    g: Point,
+) -> Result<SetProblem, BenchError> {
     let query = Query::new(raw, margin, s, g).map_err(|source| BenchError::Plan {
         problem: name.clone(),
         source,
@@ -101,7 +108,8 @@ pub fn family_problems(dir: &Path, family: Family) -> Result<Vec<SetProblem>, Be
     scenarios
         .into_iter()
         .map(|s| {
-            let raw = io::load_map(folder.join(&s.map)).map_err(|e| fail(&folder.join(&s.map), e))?;
+            let raw =
+                io::load_map(folder.join(&s.map)).map_err(|e| fail(&folder.join(&s.map), e))?;
             query(
                 family.name(),
                 format!("{}/{}", family.name(), s.map),
@@ -161,15 +169,30 @@ pub fn collection_problems(
                     .into_iter()
                     .enumerate()
                 {
-                    out.push(query(&format!("movingai-{size}"), format!("{name}#{i}"), raw.clone(), 0.0, s, g)?);
+                    out.push(query(
+                        &format!("movingai-{size}"),
+                        format!("{name}#{i}"),
+                        raw.clone(),
+                        0.0,
+                        s,
+                        g,
+                    )?);
                 }
             }
         }
         Collection::Tune => {
             for density in Density::ALL {
                 for i in 0..maps_per_set as u64 {
-                    let m = generate_map(density, 50_000 + i, &opts).map_err(|e| fail(Path::new("generator"), e))?;
-                    out.push(query(&format!("fixtures-{}", density.name()), format!("{density}/{}", 50_000 + i), m.raw, m.margin, m.start, m.goal)?);
+                    let m = generate_map(density, 50_000 + i, &opts)
+                        .map_err(|e| fail(Path::new("generator"), e))?;
+                    out.push(query(
+                        &format!("fixtures-{}", density.name()),
+                        format!("{density}/{}", 50_000 + i),
+                        m.raw,
+                        m.margin,
+                        m.start,
+                        m.goal,
+                    )?);
                 }
             }
             for family in Family::SYNTHETIC {
@@ -177,7 +200,14 @@ pub fn collection_problems(
                     let seed = 60_000 + i;
                     let m = generate_family_map(family, seed, &opts)
                         .map_err(|e| fail(Path::new("generator"), e))?;
-                    out.push(query(family.name(), format!("{family}/{seed}"), m.raw, m.margin, m.start, m.goal)?);
+                    out.push(query(
+                        family.name(),
+                        format!("{family}/{seed}"),
+                        m.raw,
+                        m.margin,
+                        m.start,
+                        m.goal,
+                    )?);
                 }
             }
             // Large maps: generated planning grids scaled up (margin 0, as the street maps),
@@ -189,13 +219,24 @@ pub fn collection_problems(
                         let m = generate_map(Density::Hard, seed, &opts);
                         m.map(|m| (m.planning, m.start, m.goal))
                     } else {
-                        let m = generate_family_map(Family::SYNTHETIC[(i as usize / 2) % 4], seed, &opts);
+                        let m = generate_family_map(
+                            Family::SYNTHETIC[(i as usize / 2) % 4],
+                            seed,
+                            &opts,
+                        );
                         m.map(|m| (m.planning, m.start, m.goal))
                     }
                     .map_err(|e| fail(Path::new("generator"), e))?;
                     let (grid, s, g) = planning;
                     let up = |p: Point| Point::new(p.x * k as f64, p.y * k as f64);
-                    out.push(query(&format!("movingai-{size}"), format!("scaled-{seed}x{k}"), upscale(&grid, k), 0.0, up(s), up(g))?);
+                    out.push(query(
+                        &format!("movingai-{size}"),
+                        format!("scaled-{seed}x{k}"),
+                        upscale(&grid, k),
+                        0.0,
+                        up(s),
+                        up(g),
+                    )?);
                 }
             }
         }
@@ -300,7 +341,8 @@ pub fn run_reliability(
             variant: "lta-star".into(),
             seed: 0,
             success: lta[1].is_success(),
-            valid: !lta[1].is_success() || is_valid_path_brute_force(&p.query.planning, &lta[1].path),
+            valid: !lta[1].is_success()
+                || is_valid_path_brute_force(&p.query.planning, &lta[1].path),
             ratio: lta[1].is_success().then_some(1.0),
             smoothness: lta[1].smoothness.is_finite().then_some(lta[1].smoothness),
             time_s: lta[1].elapsed.as_secs_f64(),
@@ -311,7 +353,14 @@ pub fn run_reliability(
             let (config, guided) = v.options(&p.query);
             for seed in 0..seeds {
                 let s = if v.kind.needs_prediction() {
-                    cnrrt::plan_with_prediction(v.kind, &p.query, &prediction, &guided, &config, seed)
+                    cnrrt::plan_with_prediction(
+                        v.kind,
+                        &p.query,
+                        &prediction,
+                        &guided,
+                        &config,
+                        seed,
+                    )
                 } else {
                     cnrrt::plan_with_options(v.kind, &p.query, None, &guided.sampler, &config, seed)
                 }

@@ -70,10 +70,13 @@ pub fn apply_setting(settings: &mut PracticalSettings, assignment: &str) -> Resu
         "shortcut" => settings.shortcut = flag()?,
         "tighten" => settings.tighten = flag()?,
         "rescue_after" => {
-            settings.rescue_after = match value {
-                "none" => None,
-                v => Some(v.parse().map_err(|_| format!("rescue_after: expected a count or none, got {v:?}"))?),
-            }
+            settings.rescue_after =
+                match value {
+                    "none" => None,
+                    v => Some(v.parse().map_err(|_| {
+                        format!("rescue_after: expected a count or none, got {v:?}")
+                    })?),
+                }
         }
         _ => return Err(format!("unknown practical setting {name:?}")),
     }
@@ -83,13 +86,56 @@ pub fn apply_setting(settings: &mut PracticalSettings, assignment: &str) -> Resu
 /// The switches of the ablation: a name and the settings with that one ingredient changed.
 fn switches(s: &PracticalSettings) -> Vec<(&'static str, PracticalSettings)> {
     vec![
-        ("no uniform share", PracticalSettings { uniform_share: 0.0, ..*s }),
-        ("no corner jitter", PracticalSettings { corner_jitter: 0.0, ..*s }),
-        ("no path-region rescue", PracticalSettings { rescue_after: None, ..*s }),
-        ("with reachable extension", PracticalSettings { extend_to_reachable: true, ..*s }),
-        ("no shortcut or tightening", PracticalSettings { shortcut: false, tighten: false, ..*s }),
-        ("no tightening", PracticalSettings { tighten: false, ..*s }),
-        ("fixed r_near", PracticalSettings { shrink_factor: None, ..*s }),
+        (
+            "no uniform share",
+            PracticalSettings {
+                uniform_share: 0.0,
+                ..*s
+            },
+        ),
+        (
+            "no corner jitter",
+            PracticalSettings {
+                corner_jitter: 0.0,
+                ..*s
+            },
+        ),
+        (
+            "no path-region rescue",
+            PracticalSettings {
+                rescue_after: None,
+                ..*s
+            },
+        ),
+        (
+            "with reachable extension",
+            PracticalSettings {
+                extend_to_reachable: true,
+                ..*s
+            },
+        ),
+        (
+            "no shortcut or tightening",
+            PracticalSettings {
+                shortcut: false,
+                tighten: false,
+                ..*s
+            },
+        ),
+        (
+            "no tightening",
+            PracticalSettings {
+                tighten: false,
+                ..*s
+            },
+        ),
+        (
+            "fixed r_near",
+            PracticalSettings {
+                shrink_factor: None,
+                ..*s
+            },
+        ),
     ]
 }
 
@@ -106,8 +152,10 @@ pub fn ablations(base: &PracticalSettings) -> Vec<(String, PracticalSettings)> {
         plateau_relative: 0.01,
         ..*base
     };
-    let mut rows: Vec<(String, PracticalSettings)> =
-        switches(base).into_iter().map(|(n, s)| (n.to_string(), s)).collect();
+    let mut rows: Vec<(String, PracticalSettings)> = switches(base)
+        .into_iter()
+        .map(|(n, s)| (n.to_string(), s))
+        .collect();
     rows.push(("paper budgets (η 5, r 7, 1000 it.)".into(), paper_budget));
     for (name, s) in switches(&paper_budget).into_iter().take(4) {
         rows.push((format!("paper budgets, {name}"), s));
@@ -120,7 +168,9 @@ fn settings_text(s: &PracticalSettings) -> String {
         "step = max(5, {} × map diagonal), r_near = {} × step{}, iterations = ⌈{} × max(1, max(distance, diagonal/2) / {:.1})⌉, early stop when the cost improves by less than {} × distance over {} iterations, uniform share {}, corner jitter {} cells, reachable extension {}, shortcut {}, tightening {}, path-region rescue after {}",
         s.step_per_diagonal,
         s.radius_per_step,
-        s.shrink_factor.map_or(String::new(), |f| format!(" shrinking as γ·√(ln n / n) with γ = {f} × 2·√1.5·√(area/π)")),
+        s.shrink_factor.map_or(String::new(), |f| format!(
+            " shrinking as γ·√(ln n / n) with γ = {f} × 2·√1.5·√(area/π)"
+        )),
         s.iterations_per_reference,
         cnrrt::REFERENCE_DIAGONAL,
         s.plateau_relative,
@@ -130,7 +180,9 @@ fn settings_text(s: &PracticalSettings) -> String {
         on_off(s.extend_to_reachable),
         on_off(s.shortcut),
         on_off(s.tighten),
-        s.rescue_after.map_or("never".to_string(), |a| format!("{a} iterations without a path")),
+        s.rescue_after.map_or("never".to_string(), |a| format!(
+            "{a} iterations without a path"
+        )),
     )
 }
 
@@ -156,13 +208,22 @@ fn row(runs: &[&ReliabilityRun]) -> Row {
     let ratios: Vec<f64> = ok.iter().filter_map(|r| r.ratio).collect();
     Row {
         runs: runs.len(),
-        success: if runs.is_empty() { 0.0 } else { ok.len() as f64 / runs.len() as f64 },
+        success: if runs.is_empty() {
+            0.0
+        } else {
+            ok.len() as f64 / runs.len() as f64
+        },
         invalid: runs.iter().filter(|r| !r.valid).count(),
         worst: ratios.iter().copied().reduce(f64::max),
         ratio: mean(ratios),
         smoothness: mean(ok.iter().filter_map(|r| r.smoothness).collect()),
         time_ms: median(runs.iter().map(|r| 1e3 * r.time_s).collect()),
-        inference_ms: median(runs.iter().filter_map(|r| r.inference_s).map(|s| 1e3 * s).collect()),
+        inference_ms: median(
+            runs.iter()
+                .filter_map(|r| r.inference_s)
+                .map(|s| 1e3 * s)
+                .collect(),
+        ),
     }
 }
 
@@ -206,7 +267,10 @@ pub fn reliability(args: ReliabilityArgs) -> Result<(), Failure> {
     let mut variants = Vec::new();
     for &kind in &args.planners {
         for &profile in &args.profiles {
-            variants.push(Variant { settings, ..Variant::new(kind, profile) });
+            variants.push(Variant {
+                settings,
+                ..Variant::new(kind, profile)
+            });
         }
     }
     if args.ablate {
@@ -252,7 +316,11 @@ pub fn reliability(args: ReliabilityArgs) -> Result<(), Failure> {
         write!(command, " --practical {}", args.practical.join(","))?;
     }
     let mut md = String::new();
-    writeln!(md, "# Both profiles against the LTA* optimum ({} collection)\n", args.collection)?;
+    writeln!(
+        md,
+        "# Both profiles against the LTA* optimum ({} collection)\n",
+        args.collection
+    )?;
     writeln!(md, "Regenerate: `{command}`.\n")?;
     writeln!(md, "Machine: {}.  ", provenance())?;
     writeln!(
@@ -268,13 +336,19 @@ pub fn reliability(args: ReliabilityArgs) -> Result<(), Failure> {
         "Every successful path is re-checked by the brute-force validity reference (`invalid paths` must be 0). Length / LTA* is over successful runs; LTA* is the exact optimum over convex corners, so a tightened path may be a little shorter (ratio below 1). Time is the whole query, corner extraction and inference included; the model predicts once per problem and that measured time is added to each run.\n"
     )?;
     writeln!(md, "## Convex-Neural RRT* per set\n")?;
-    writeln!(md, "| set | profile | success | length / LTA* | time (ms, median) | LTA* time (ms, median) |\n|---|---|---|---|---|---|")?;
+    writeln!(
+        md,
+        "| set | profile | success | length / LTA* | time (ms, median) | LTA* time (ms, median) |\n|---|---|---|---|---|---|"
+    )?;
     for set in &sets {
         let lta: Vec<&ReliabilityRun> = optimum.iter().filter(|r| &r.set == set).collect();
         let lta_time = median(lta.iter().map(|r| 1e3 * r.time_s).collect());
         for &profile in &args.profiles {
             let label = format!("{} ({profile})", PlannerKind::ConvexNeuralRrtStar);
-            let mine: Vec<&ReliabilityRun> = runs.iter().filter(|r| &r.set == set && r.variant == label).collect();
+            let mine: Vec<&ReliabilityRun> = runs
+                .iter()
+                .filter(|r| &r.set == set && r.variant == label)
+                .collect();
             if mine.is_empty() {
                 continue;
             }
@@ -296,7 +370,10 @@ pub fn reliability(args: ReliabilityArgs) -> Result<(), Failure> {
             if v.label.contains("(practical, ") {
                 continue;
             }
-            let mine: Vec<&ReliabilityRun> = runs.iter().filter(|r| &r.set == set && r.variant == v.label).collect();
+            let mine: Vec<&ReliabilityRun> = runs
+                .iter()
+                .filter(|r| &r.set == set && r.variant == v.label)
+                .collect();
             table_row(&mut md, &v.label, &row(&mine))?;
         }
         let lta: Vec<&ReliabilityRun> = optimum.iter().filter(|r| &r.set == set).collect();
@@ -309,25 +386,46 @@ pub fn reliability(args: ReliabilityArgs) -> Result<(), Failure> {
     };
     if args.ablate {
         let mut ab = String::new();
-        writeln!(ab, "# Convex-Neural RRT*'s practical profile, one ingredient off at a time\n")?;
+        writeln!(
+            ab,
+            "# Convex-Neural RRT*'s practical profile, one ingredient off at a time\n"
+        )?;
         writeln!(ab, "Regenerate: `{command}`.\n")?;
         writeln!(ab, "Machine: {}.  ", provenance())?;
-        writeln!(ab, "The full profile: {}. Each row switches one ingredient off; all sets together, then per set. {} seeds per problem.\n", settings_text(&settings), args.seeds)?;
+        writeln!(
+            ab,
+            "The full profile: {}. Each row switches one ingredient off; all sets together, then per set. {} seeds per problem.\n",
+            settings_text(&settings),
+            args.seeds
+        )?;
         let practical_label = format!("{} (practical)", PlannerKind::ConvexNeuralRrtStar);
         let rows: Vec<&Variant> = variants
             .iter()
-            .filter(|v| v.kind == PlannerKind::ConvexNeuralRrtStar && v.profile == Profile::Practical)
+            .filter(|v| {
+                v.kind == PlannerKind::ConvexNeuralRrtStar && v.profile == Profile::Practical
+            })
             .collect();
         writeln!(ab, "## All sets\n\n{HEADER}")?;
         for v in &rows {
             let mine: Vec<&ReliabilityRun> = runs.iter().filter(|r| r.variant == v.label).collect();
-            table_row(&mut ab, &v.label.replace(&practical_label, "full practical profile"), &row(&mine))?;
+            table_row(
+                &mut ab,
+                &v.label.replace(&practical_label, "full practical profile"),
+                &row(&mine),
+            )?;
         }
         for set in &sets {
             writeln!(ab, "\n## {set}\n\n{HEADER}")?;
             for v in &rows {
-                let mine: Vec<&ReliabilityRun> = runs.iter().filter(|r| &r.set == set && r.variant == v.label).collect();
-                table_row(&mut ab, &v.label.replace(&practical_label, "full practical profile"), &row(&mine))?;
+                let mine: Vec<&ReliabilityRun> = runs
+                    .iter()
+                    .filter(|r| &r.set == set && r.variant == v.label)
+                    .collect();
+                table_row(
+                    &mut ab,
+                    &v.label.replace(&practical_label, "full practical profile"),
+                    &row(&mine),
+                )?;
             }
         }
         std::fs::write(args.out.join(format!("{stem}-ablation.md")), &ab)?;
@@ -340,7 +438,10 @@ pub fn reliability(args: ReliabilityArgs) -> Result<(), Failure> {
         "runs": runs,
         "lta_star": optimum,
     });
-    std::fs::write(args.out.join(format!("{stem}.json")), serde_json::to_string(&json)?)?;
+    std::fs::write(
+        args.out.join(format!("{stem}.json")),
+        serde_json::to_string(&json)?,
+    )?;
     print!("{md}");
     Ok(())
 }

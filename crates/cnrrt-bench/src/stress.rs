@@ -3,13 +3,14 @@
 //!
 //! For each problem:
 //! - every planner returns `Ok` (the query is valid), within its iteration budget;
-//! - a returned path starts at the start, ends at the goal, is valid under SPEC's rule by the
-//!   brute-force reference, and is no shorter than the straight line;
+//! - a returned path starts at the start, ends at the goal, is valid under the validity rule
+//!   (docs/conventions.md) by the brute-force reference, and is no shorter than the straight
+//!   line;
 //! - an independent grid search decides solvability: breadth-first over free cells, a move
 //!   between 8-neighbours allowed when the brute-force reference accepts the segment between
 //!   their centres, each endpoint joined to its own cell's centre the same way. With
-//!   endpoints strictly inside their cells this is exact both ways (SPEC's rule joins two
-//!   cells exactly when they are edge-connected through free cells), so LTA* must succeed
+//!   endpoints strictly inside their cells this is exact both ways (the validity rule joins
+//!   two cells exactly when they are edge-connected through free cells), so LTA* must succeed
 //!   exactly on the solvable problems, and no planner may return a path on the others;
 //! - every tenth problem is planned twice with the same seed, and the solutions must agree.
 use cnrrt::PlannerKind;
@@ -193,8 +194,9 @@ fn distance_to_segment(p: &Point, a: &Point, b: &Point) -> f64 {
 }
 
 /// Whether `goal` can be reached from `start` on `grid`, by breadth-first search over cells
-/// with every move checked by the brute-force reference of SPEC's segment rule (see the
-/// module documentation). Independent of every planner's code.
+/// with every move checked by the brute-force reference of the segment rule
+/// (docs/conventions.md "The validity rule"; see the module documentation). Independent of
+/// every planner's code.
 pub fn solvable_by_grid_search(grid: &OccupancyGrid, start: &Point, goal: &Point) -> bool {
     let (Some(s), Some(g)) = (grid.cell_of(start), grid.cell_of(goal)) else {
         return false;
@@ -310,21 +312,31 @@ pub fn check_problem(
             config_of(kind, profile).max_iterations
         };
         if s.iterations > budget {
-            violations.push(format!("{kind} ({profile}): {} iterations > {budget}", s.iterations));
+            violations.push(format!(
+                "{kind} ({profile}): {} iterations > {budget}",
+                s.iterations
+            ));
         }
         let success = s.is_success();
         if success {
             if s.path.first() != Some(&start) || s.path.last() != Some(&goal) {
-                violations.push(format!("{kind} ({profile}): path does not join start and goal"));
+                violations.push(format!(
+                    "{kind} ({profile}): path does not join start and goal"
+                ));
             }
             if !is_valid_path_brute_force(&q.planning, &s.path) {
                 violations.push(format!("{kind} ({profile}): invalid path {:?}", s.path));
             }
             if s.length < (goal - start).norm() - 1e-9 {
-                violations.push(format!("{kind} ({profile}): length {} < straight line", s.length));
+                violations.push(format!(
+                    "{kind} ({profile}): length {} < straight line",
+                    s.length
+                ));
             }
             if !solvable {
-                violations.push(format!("{kind} ({profile}): a path where the grid search finds none"));
+                violations.push(format!(
+                    "{kind} ({profile}): a path where the grid search finds none"
+                ));
             }
         } else if !s.path.is_empty() {
             violations.push(format!("{kind} ({profile}): failure with a path"));
@@ -335,7 +347,9 @@ pub fn check_problem(
         if problem.index.is_multiple_of(10) {
             match run(kind, profile) {
                 Ok(again) if again.path == s.path && again.iterations == s.iterations => {}
-                _ => violations.push(format!("{kind} ({profile}): not reproducible with seed {seed}")),
+                _ => violations.push(format!(
+                    "{kind} ({profile}): not reproducible with seed {seed}"
+                )),
             }
         }
         solved.push(((kind, profile), success));

@@ -1,4 +1,4 @@
-//! The `cnrrt` command line (SPEC.md "Command-line contract").
+//! The `cnrrt` command line (docs/conventions.md "The command-line contract").
 //!
 //! Every failure prints one line on stderr and exits non-zero; nothing panics.
 use clap::{Parser, Subcommand};
@@ -101,7 +101,7 @@ enum Command {
         #[arg(long, default_value_t = DEFAULT_MARGIN, allow_negative_numbers = true)]
         margin: f64,
     },
-    /// Plan a path and print it (SPEC "Command-line contract").
+    /// Plan a path and print it (docs/conventions.md "The command-line contract").
     Plan {
         /// Map file to read.
         #[arg(long)]
@@ -312,7 +312,7 @@ fn write_json(path: &Path, scenarios: &[Scenario]) -> Result<(), Failure> {
         .map_err(|e| Failure(format!("{}: cannot write: {e}", path.display())))
 }
 
-/// Writes the benchmark set into `dir` (SPEC.md "Scenario files").
+/// Writes the benchmark set into `dir` (docs/conventions.md "Scenario files").
 fn write_fixtures(dir: &Path) -> Result<Vec<Scenario>, Failure> {
     let options = GeneratorOptions::default();
     let mut scenarios = Vec::new();
@@ -350,7 +350,9 @@ fn write_families(dir: &Path, maps: u64, cities: &Path) -> Result<usize, Failure
         let mut scenarios = Vec::new();
         for seed in 1..=maps {
             let map = match family {
-                Family::CityCrop => city_crop(&sources[(seed as usize) % sources.len()], seed, &options)?,
+                Family::CityCrop => {
+                    city_crop(&sources[(seed as usize) % sources.len()], seed, &options)?
+                }
                 f => generate_family_map(f, seed, &options)?,
             };
             let name = format!("map{seed}.png");
@@ -578,7 +580,10 @@ fn run(cli: Cli) -> Result<(), Failure> {
         }
         Command::Families { out, maps, cities } => {
             let n = write_families(&out, maps, &cities)?;
-            outln!("{}: {n} maps in 5 families, a scenarios.json each", out.display());
+            outln!(
+                "{}: {n} maps in 5 families, a scenarios.json each",
+                out.display()
+            );
             Ok(())
         }
         Command::Fixtures { out } => {

@@ -321,7 +321,10 @@ fn bad_parameters_are_one_line_naming_the_parameter() {
         (&["--alpha-pred", "NaN"], &["alpha_pred = NaN"]),
         (&["--neural-alpha", "-1"], &["neural_alpha = -1", "[0, 1]"]),
         (&["--seed", "x"], &["--seed", "x"]),
-        (&["--profile", "fast"], &["fast", "expected paper or practical"]),
+        (
+            &["--profile", "fast"],
+            &["fast", "expected paper or practical"],
+        ),
         (
             &["--rescue-region", "sideways"],
             &["sideways", "expected uniform or path-region"],

@@ -1,4 +1,5 @@
-//! The `cnrrt` binary end to end: outputs, and the one-line error contract of SPEC.md.
+//! The `cnrrt` binary end to end: outputs, and the one-line error contract of
+//! docs/conventions.md ("The command-line contract").
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
@@ -324,19 +325,43 @@ fn plan_prints_the_spec_json_and_is_reproducible() {
     // optimum (the paper profile's RRT* is typically 20–30 % above it).
     let practical = || {
         let out = cnrrt(&[
-            "plan", "--map", &map, "--start", "82,26", "--goal", "206,116", "--planner",
-            "rrt-star", "--seed", "3", "--json",
+            "plan",
+            "--map",
+            &map,
+            "--start",
+            "82,26",
+            "--goal",
+            "206,116",
+            "--planner",
+            "rrt-star",
+            "--seed",
+            "3",
+            "--json",
         ]);
-        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
         serde_json::from_slice::<serde_json::Value>(&out.stdout).unwrap()
     };
     let p = practical();
     assert_eq!(p["profile"], "practical");
     assert_eq!(p["success"], true);
     let p_path = json_path(&p["path"]);
-    assert!(cnrrt_grid::reference::is_valid_path_brute_force(&planning, &p_path));
+    assert!(cnrrt_grid::reference::is_valid_path_brute_force(
+        &planning, &p_path
+    ));
     let lta = cnrrt(&[
-        "plan", "--map", &map, "--start", "82,26", "--goal", "206,116", "--planner", "lta-star",
+        "plan",
+        "--map",
+        &map,
+        "--start",
+        "82,26",
+        "--goal",
+        "206,116",
+        "--planner",
+        "lta-star",
         "--json",
     ]);
     let lta: serde_json::Value = serde_json::from_slice(&lta.stdout).unwrap();

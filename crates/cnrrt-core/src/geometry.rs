@@ -1,6 +1,7 @@
 use thiserror::Error;
 
-/// A point in the plane, `x` along columns and `y` along rows for grid maps (SPEC.md).
+/// A point in the plane, `x` along columns and `y` along rows for grid maps
+/// (docs/conventions.md "Coordinates").
 pub type Point = nalgebra::Point2<f64>;
 
 /// An axis-aligned rectangle `[min.x, max.x) × [min.y, max.y)` that bounds the planning space.

@@ -31,11 +31,11 @@ pub use geometry::{Bounds, Point, Problem, ProblemError};
 pub use metrics::{path_length, path_smoothness, wrap_angle};
 pub use rng::SeededRng;
 pub use rrt_star::{Control, EarlyStop, Progress, RrtStar, RrtStarConfig};
-pub use smooth::{reachable_prefix, shortcut_path, tighten_path};
 pub use sampler::{
-    ConvexHybrid, CornerSets, Ellipse, Informed, MAX_TRIES, Mixture, Neural, NeuralInformed,
-    Jitter, PointSet, Rescue, SampleContext, Sampler, Uniform,
+    ConvexHybrid, CornerSets, Ellipse, Informed, Jitter, MAX_TRIES, Mixture, Neural,
+    NeuralInformed, PointSet, Rescue, SampleContext, Sampler, Uniform,
 };
+pub use smooth::{reachable_prefix, shortcut_path, tighten_path};
 pub use solution::{Solution, StopReason};
 pub use validity::Validity;
 

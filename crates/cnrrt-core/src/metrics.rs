@@ -1,4 +1,4 @@
-//! Path metrics exactly as SPEC.md defines them (paper §3.1).
+//! Path metrics exactly as docs/conventions.md ("Metrics") defines them (paper §3.1).
 use crate::Point;
 use std::f64::consts::PI;
 

@@ -575,8 +575,7 @@ impl RrtStar {
         goal: &Point,
     ) -> Option<Point> {
         let cfg = &self.config;
-        if also.is_some_and(|n| tree.points[n as usize] == new) || !validity.is_valid_point(&new)
-        {
+        if also.is_some_and(|n| tree.points[n as usize] == new) || !validity.is_valid_point(&new) {
             return None;
         }
         let radius = match cfg.shrinking_radius {

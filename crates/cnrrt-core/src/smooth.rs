@@ -31,7 +31,8 @@ pub fn reachable_prefix<V: Validity + ?Sized>(
     validity: &V,
 ) -> Option<Point> {
     let length = nalgebra::distance(from, to);
-    if !(length >= 1.0) {
+    // Also rejects a NaN length (non-finite ends).
+    if length.is_nan() || length < 1.0 {
         return None;
     }
     if validity.is_valid_segment(from, to) {
@@ -151,7 +152,10 @@ pub fn tighten_path<V: Validity + ?Sized>(
         // The new pieces lie on valid segments in exact arithmetic, but a rounded cut point
         // can land on a cell's boundary where the original segment only grazed it: accept a
         // round only when every segment checks.
-        if !next.windows(2).all(|w| validity.is_valid_segment(&w[0], &w[1])) {
+        if !next
+            .windows(2)
+            .all(|w| validity.is_valid_segment(&w[0], &w[1]))
+        {
             break;
         }
         let gained = before - path_length(&next);

@@ -19,7 +19,13 @@ fn tiles(families: bool) -> Result<Vec<Tile>, Box<dyn std::error::Error>> {
     if !families {
         for (density, seed, name) in benchmark_set() {
             let m = generate_map(density, seed, &options)?;
-            out.push((format!("{name}: seed {seed}"), m.raw, m.planning, m.start, m.goal));
+            out.push((
+                format!("{name}: seed {seed}"),
+                m.raw,
+                m.planning,
+                m.start,
+                m.goal,
+            ));
         }
         return Ok(out);
     }
@@ -34,7 +40,13 @@ fn tiles(families: bool) -> Result<Vec<Tile>, Box<dyn std::error::Error>> {
                 Family::CityCrop => city_crop(&cities[seed as usize % 2], seed, &options)?,
                 f => generate_family_map(f, seed, &options)?,
             };
-            out.push((format!("{family} {seed}"), m.raw, m.planning, m.start, m.goal));
+            out.push((
+                format!("{family} {seed}"),
+                m.raw,
+                m.planning,
+                m.start,
+                m.goal,
+            ));
         }
     }
     Ok(out)
@@ -63,7 +75,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         }
         let corners = convex_corners(&planning);
         for corner in &corners {
-            sheet.put_pixel(ox + corner.col as u32, oy + corner.row as u32, Rgb([230, 0, 0]));
+            sheet.put_pixel(
+                ox + corner.col as u32,
+                oy + corner.row as u32,
+                Rgb([230, 0, 0]),
+            );
         }
         for (p, colour) in [(start, [0, 170, 0]), (goal, [0, 60, 255])] {
             for dy in -2i32..=2 {

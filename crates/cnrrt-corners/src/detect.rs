@@ -1,4 +1,4 @@
-//! The 3×3 convex-corner rule (paper §3.3, SPEC.md "Convex corners").
+//! The 3×3 convex-corner rule (paper §3.3, docs/conventions.md "Convex corners").
 use cnrrt_core::Point;
 use cnrrt_grid::OccupancyGrid;
 use serde::{Deserialize, Serialize};
@@ -8,7 +8,7 @@ use serde::{Deserialize, Serialize};
 /// ```
 /// use cnrrt_corners::Cell;
 /// let c = Cell { row: 3, col: 5 };
-/// assert_eq!((c.point().x, c.point().y), (5.0, 3.0)); // SPEC: x is the column
+/// assert_eq!((c.point().x, c.point().y), (5.0, 3.0)); // x is the column (docs/conventions.md)
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
 pub struct Cell {
@@ -19,7 +19,7 @@ pub struct Cell {
 }
 
 impl Cell {
-    /// The cell's centre in SPEC coordinates: `(x = col, y = row)`.
+    /// The cell's centre in the coordinates of docs/conventions.md: `(x = col, y = row)`.
     pub fn point(&self) -> Point {
         Point::new(self.col as f64, self.row as f64)
     }

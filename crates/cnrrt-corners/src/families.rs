@@ -283,10 +283,21 @@ fn fill_box(grid: &mut OccupancyGrid, x0: f64, y0: f64, x1: f64, y1: f64) {
 }
 
 /// Occupies the cells whose centres satisfy `inside(x, y)` within the box around `centre`.
-fn fill_where(grid: &mut OccupancyGrid, centre: Point, reach: f64, inside: impl Fn(f64, f64) -> bool) {
+fn fill_where(
+    grid: &mut OccupancyGrid,
+    centre: Point,
+    reach: f64,
+    inside: impl Fn(f64, f64) -> bool,
+) {
     let (w, h) = (grid.width() as f64, grid.height() as f64);
-    let (c0, c1) = ((centre.x - reach).max(0.0).ceil(), (centre.x + reach).min(w - 1.0).floor());
-    let (r0, r1) = ((centre.y - reach).max(0.0).ceil(), (centre.y + reach).min(h - 1.0).floor());
+    let (c0, c1) = (
+        (centre.x - reach).max(0.0).ceil(),
+        (centre.x + reach).min(w - 1.0).floor(),
+    );
+    let (r0, r1) = (
+        (centre.y - reach).max(0.0).ceil(),
+        (centre.y + reach).min(h - 1.0).floor(),
+    );
     if c1 < c0 || r1 < r0 {
         return;
     }
@@ -412,10 +423,22 @@ fn maze(w: usize, h: usize, rng: &mut SeededRng) -> OccupancyGrid {
             let (x0, y0) = (c as f64 * cw, r as f64 * ch);
             let (x1, y1) = (x0 + cw, y0 + ch);
             if east[r * cols + c] && c + 1 < cols {
-                fill_box(&mut g, x1 - t / 2.0, y0 - t / 2.0, x1 + t / 2.0, y1 + t / 2.0);
+                fill_box(
+                    &mut g,
+                    x1 - t / 2.0,
+                    y0 - t / 2.0,
+                    x1 + t / 2.0,
+                    y1 + t / 2.0,
+                );
             }
             if south[r * cols + c] && r + 1 < rows {
-                fill_box(&mut g, x0 - t / 2.0, y1 - t / 2.0, x1 + t / 2.0, y1 + t / 2.0);
+                fill_box(
+                    &mut g,
+                    x0 - t / 2.0,
+                    y1 - t / 2.0,
+                    x1 + t / 2.0,
+                    y1 + t / 2.0,
+                );
             }
         }
     }
@@ -434,7 +457,10 @@ fn curved(w: usize, h: usize, rng: &mut SeededRng) -> OccupancyGrid {
                 fill_where(&mut g, centre, r, |x, y| x * x + y * y <= r * r);
             }
             1 => {
-                let (a, b) = (rng.uniform(8.0, 30.0) * scale, rng.uniform(3.0, 12.0) * scale);
+                let (a, b) = (
+                    rng.uniform(8.0, 30.0) * scale,
+                    rng.uniform(3.0, 12.0) * scale,
+                );
                 let angle = rng.uniform(0.0, PI);
                 let (ca, sa) = (libm::cos(angle), libm::sin(angle));
                 fill_where(&mut g, centre, a, |x, y| {
@@ -505,7 +531,10 @@ fn rooms(w: usize, h: usize, rng: &mut SeededRng) -> OccupancyGrid {
     let pieces = 4 + rng.index(8);
     for _ in 0..pieces {
         let (bw, bh) = (rng.uniform(5.0, 16.0), rng.uniform(5.0, 16.0));
-        let (x, y) = (rng.uniform(0.0, w as f64 - bw), rng.uniform(0.0, h as f64 - bh));
+        let (x, y) = (
+            rng.uniform(0.0, w as f64 - bw),
+            rng.uniform(0.0, h as f64 - bh),
+        );
         let near_door = doors.iter().any(|&(a0, b0, a1, b1)| {
             x < a1 + 12.0 && x + bw > a0 - 12.0 && y < b1 + 12.0 && y + bh > b0 - 12.0
         });
@@ -515,8 +544,14 @@ fn rooms(w: usize, h: usize, rng: &mut SeededRng) -> OccupancyGrid {
     }
     // Cut the doors last, so walls drawn later never close one.
     for (a0, b0, a1, b1) in doors {
-        let (c0, c1) = (a0.max(0.0).ceil() as usize, a1.min(w as f64 - 1.0).floor() as usize);
-        let (r0, r1) = (b0.max(0.0).ceil() as usize, b1.min(h as f64 - 1.0).floor() as usize);
+        let (c0, c1) = (
+            a0.max(0.0).ceil() as usize,
+            a1.min(w as f64 - 1.0).floor() as usize,
+        );
+        let (r0, r1) = (
+            b0.max(0.0).ceil() as usize,
+            b1.min(h as f64 - 1.0).floor() as usize,
+        );
         for r in r0..=r1 {
             for c in c0..=c1 {
                 if let Some(cell) = g.get_mut(r, c) {

@@ -3,7 +3,7 @@
 //! A map is a 224×224 grid with random convex polygons (rotated rectangles, random convex
 //! n-gons) and concave ones (L, U and T shapes and star-like polygons), at three densities.
 //! Each map comes with start–goal pairs that are valid on the grid inflated by the margin,
-//! reachable from each other under SPEC.md's validity rule, at least
+//! reachable from each other under the validity rule (docs/conventions.md), at least
 //! [`GeneratorOptions::min_distance`] apart, and not in direct sight of each other.
 //!
 //! Everything is a function of the seed: [`SeededRng`] for the stream and `libm` for the
@@ -453,8 +453,8 @@ fn inside(poly: &[Point], x: f64, y: f64) -> bool {
     odd
 }
 
-/// One entry of `fixtures/maps/scenarios.json` (SPEC.md "Scenario files"), plus the seed
-/// that regenerates the map.
+/// One entry of `fixtures/maps/scenarios.json` (docs/conventions.md "Scenario files"), plus
+/// the seed that regenerates the map.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Scenario {
     /// The map file, relative to the scenario file's folder.

@@ -1,8 +1,9 @@
 //! # cnrrt-corners
 //!
-//! Convex corners of an inflated occupancy grid (paper §3.3, the 3×3 rule of SPEC.md), the
-//! partition of those corners by a predicted mask into the three sets Convex-Neural RRT*
-//! samples from (paper §3.6.1), and the seeded generator of the benchmark maps (paper §4.1).
+//! Convex corners of an inflated occupancy grid (paper §3.3, the 3×3 rule of
+//! docs/conventions.md), the partition of those corners by a predicted mask into the three
+//! sets Convex-Neural RRT* samples from (paper §3.6.1), and the seeded generator of the
+//! benchmark maps (paper §4.1).
 //!
 //! ```
 //! use cnrrt_corners::convex_corners;

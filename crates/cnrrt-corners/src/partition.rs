@@ -14,10 +14,11 @@ fn orient(a: &Point, b: &Point, c: &Point) -> f64 {
 
 /// The closed convex hull of a finite point set, with exact membership.
 ///
-/// Vertices are in counter-clockwise order (in a y-up frame; SPEC's y points down, so they
-/// appear clockwise on screen), with no three collinear. Fewer than three non-collinear input
-/// points give a degenerate hull: one vertex (a point) or two (a segment), and
-/// [`contains`](Self::contains) then means "on that point or segment".
+/// Vertices are in counter-clockwise order (in a y-up frame; the grid's y points down,
+/// docs/conventions.md "Coordinates", so they appear clockwise on screen), with no three
+/// collinear. Fewer than three non-collinear input points give a degenerate hull: one vertex
+/// (a point) or two (a segment), and [`contains`](Self::contains) then means "on that point
+/// or segment".
 ///
 /// ```
 /// use cnrrt_core::Point;

@@ -6,7 +6,8 @@ use proptest::prelude::*;
 use robust::{Coord, orient2d};
 use std::collections::BTreeSet;
 
-/// The SPEC rule, literally: free, and exactly one occupied 8-neighbour (outside = occupied).
+/// The rule of docs/conventions.md ("Convex corners"), literally: free, and exactly one
+/// occupied 8-neighbour (outside = occupied).
 fn brute_force(grid: &OccupancyGrid) -> Vec<Cell> {
     let mut out = Vec::new();
     for r in 0..grid.height() {

@@ -41,8 +41,18 @@ fn committed_families_regenerate_exactly() {
             }
             .unwrap();
             let bytes = std::fs::read(dir.join(&s.map)).unwrap();
-            assert_eq!(io::parse_image(&bytes).unwrap(), map.raw, "{family} {}", s.map);
-            assert_eq!(io::encode_png(&map.raw).unwrap(), bytes, "{family} {}", s.map);
+            assert_eq!(
+                io::parse_image(&bytes).unwrap(),
+                map.raw,
+                "{family} {}",
+                s.map
+            );
+            assert_eq!(
+                io::encode_png(&map.raw).unwrap(),
+                bytes,
+                "{family} {}",
+                s.map
+            );
             regenerated.push(map.scenario(s.map.clone()));
         }
         assert_eq!(&regenerated, &committed, "{family}");
@@ -69,7 +79,11 @@ fn committed_queries_meet_the_contract() {
             let cell = |p: &Point| (p.y as usize, p.x as usize);
             assert!(Regions::new(&planning).connected(cell(&start), cell(&goal)));
             assert!((goal - start).norm() >= opts.min_distance);
-            assert!(!planning.is_valid_segment(&start, &goal), "{family} {}", s.map);
+            assert!(
+                !planning.is_valid_segment(&start, &goal),
+                "{family} {}",
+                s.map
+            );
         }
     }
 }

@@ -71,8 +71,8 @@ pub fn waypoint_mask(grid: &OccupancyGrid, waypoints: &[Point]) -> Vec<u8> {
     m
 }
 
-/// The path-region label: every cell the path's segments touch (SPEC's supercover),
-/// widened by [`PATH_RADIUS`], row-major, 1 inside.
+/// The path-region label: every cell the path's segments touch (the supercover of the
+/// validity rule, docs/conventions.md), widened by [`PATH_RADIUS`], row-major, 1 inside.
 pub fn path_mask(grid: &OccupancyGrid, path: &[Point]) -> Vec<u8> {
     let (w, h) = (grid.width(), grid.height());
     let mut m = vec![0u8; w * h];

@@ -1,4 +1,4 @@
-//! Inflation by the safety margin (paper §3.1, SPEC.md "Obstacles and inflation").
+//! Inflation by the safety margin (paper §3.1, docs/conventions.md "Inflation").
 use crate::{GridError, OccupancyGrid};
 
 /// The default safety margin `r_c`, in cells, used by the CLI and the benchmark scenarios.
@@ -143,7 +143,7 @@ fn squared_threshold(margin: f64) -> u64 {
 /// of some occupied cell of `raw` is `≤ margin`. `margin = 0` returns a copy of `raw`.
 ///
 /// Only cells of the map inflate: the outside of the map is occupied for validity but does not
-/// grow into the map (SPEC.md inflates from raw-occupied cells).
+/// grow into the map (inflation starts from raw-occupied cells, docs/conventions.md "Inflation").
 ///
 /// ```
 /// use cnrrt_grid::{inflate, OccupancyGrid};

@@ -1,6 +1,6 @@
 //! # cnrrt-grid
 //!
-//! Occupancy grids in the conventions of the cnrrt workspace (SPEC.md):
+//! Occupancy grids in the conventions of the cnrrt workspace (docs/conventions.md):
 //!
 //! * [`OccupancyGrid`]: `height` rows × `width` columns, cell `(row, col)` the unit square
 //!   centred at `(x = col, y = row)`; everything outside the map is occupied.

@@ -1,8 +1,8 @@
-//! Which free cells can reach which under the SPEC validity rule.
+//! Which free cells can reach which under the validity rule (docs/conventions.md).
 use crate::OccupancyGrid;
 
-/// Labels of the free cells' connected regions under SPEC.md's validity rule, row-major;
-/// `None` for occupied cells.
+/// Labels of the free cells' connected regions under the validity rule
+/// (docs/conventions.md), row-major; `None` for occupied cells.
 ///
 /// Two free cells are joined by a valid path exactly when they are 4-connected through free
 /// cells: a valid path's supercover is a chain of free cells, and when it crosses a lattice

@@ -40,7 +40,8 @@ pub fn segment_touches_cell(a: &Point, b: &Point, row: i64, col: i64) -> bool {
     !(s.iter().all(|&v| v > 0) || s.iter().all(|&v| v < 0))
 }
 
-/// SPEC.md's point rule by definition: inside the map's half-open extent and in a free cell.
+/// The point rule of docs/conventions.md ("The validity rule") by definition: inside the
+/// map's half-open extent and in a free cell.
 pub fn is_valid_point_brute_force(grid: &OccupancyGrid, p: &Point) -> bool {
     let (w, h) = (grid.width() as f64, grid.height() as f64);
     if !(p.x >= -0.5 && p.x < w - 0.5 && p.y >= -0.5 && p.y < h - 0.5) {
@@ -52,8 +53,9 @@ pub fn is_valid_point_brute_force(grid: &OccupancyGrid, p: &Point) -> bool {
     grid.get(r, c) == Some(false)
 }
 
-/// SPEC.md's segment rule by definition: both ends valid, and every cell whose closed square
-/// the closed segment touches is inside the map and free.
+/// The segment rule of docs/conventions.md ("The validity rule") by definition: both ends
+/// valid, and every cell whose closed square the closed segment touches is inside the map
+/// and free.
 ///
 /// ```
 /// use cnrrt_core::{Point, Validity};

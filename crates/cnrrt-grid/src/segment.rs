@@ -189,9 +189,10 @@ fn for_each_touched(a: &Point, b: &Point, mut visit: impl FnMut(i64, i64) -> boo
     })
 }
 
-/// Every cell `(row, col)` whose closed square the closed segment `a→b` touches (SPEC.md's
-/// conservative supercover), ordered along the segment's major axis. Cells may lie outside the
-/// map (negative or past the edge). Empty for non-finite input.
+/// Every cell `(row, col)` whose closed square the closed segment `a→b` touches (the
+/// conservative supercover of docs/conventions.md "The validity rule"), ordered along the
+/// segment's major axis. Cells may lie outside the map (negative or past the edge). Empty for
+/// non-finite input.
 ///
 /// A segment through a lattice corner touches all four cells around it:
 ///

@@ -1,4 +1,4 @@
-//! Inflation equals the brute-force definition of SPEC.md.
+//! Inflation equals the brute-force definition of docs/conventions.md ("Inflation").
 use cnrrt_grid::{GridError, OccupancyGrid, squared_distance_transform};
 use proptest::prelude::*;
 

@@ -14,10 +14,10 @@ fn tmp(name: &str) -> PathBuf {
 fn movingai_dir(name: &str) -> Option<PathBuf> {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
     [root.join("fixtures/movingai")]
-    .into_iter()
-    .map(|d| d.join(name))
-    .find(|p| p.exists())
-    .and_then(|p| p.parent().map(Path::to_path_buf))
+        .into_iter()
+        .map(|d| d.join(name))
+        .find(|p| p.exists())
+        .and_then(|p| p.parent().map(Path::to_path_buf))
 }
 
 fn sample_grid() -> OccupancyGrid {

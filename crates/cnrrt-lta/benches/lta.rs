@@ -51,8 +51,9 @@ fn scaling(c: &mut Criterion) {
         ("Berlin_0_1024", 1024),
     ] {
         let Some(dir) = [root.join("fixtures/movingai")]
-        .into_iter()
-        .find(|d| d.join(format!("{name}.map")).exists()) else {
+            .into_iter()
+            .find(|d| d.join(format!("{name}.map")).exists())
+        else {
             eprintln!("{name}: not on this machine, skipped");
             continue;
         };

@@ -1,7 +1,8 @@
 //! # cnrrt-lta
 //!
-//! Exact shortest paths that bend only at convex corners (SPEC.md's 3×3 rule) on an
-//! inflated occupancy grid, with SPEC.md's segment rule for every edge:
+//! Exact shortest paths that bend only at convex corners (the 3×3 rule of
+//! docs/conventions.md) on an inflated occupancy grid, with the segment rule of the same page
+//! for every edge:
 //!
 //! - [`VisibilityGraph`]: every corner plus start and goal, an edge wherever the segment is
 //!   valid, and A* on it — the reference;

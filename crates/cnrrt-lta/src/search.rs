@@ -16,9 +16,9 @@ pub struct LtaSolution {
     pub corners: usize,
     /// Whether the path came from the grid fallback: the corners did not connect start and
     /// goal (a passage one or two cells wide has no convex corner), so the path follows the
-    /// shortest 8-connected grid path under SPEC's rule, made taut. Its waypoints are cell
-    /// centres, not all of them corners, and it is not the corner-path optimum (there is
-    /// none). `false` whenever the corners suffice.
+    /// shortest 8-connected grid path under the validity rule (docs/conventions.md), made
+    /// taut. Its waypoints are cell centres, not all of them corners, and it is not the
+    /// corner-path optimum (there is none). `false` whenever the corners suffice.
     pub grid_fallback: bool,
 }
 
@@ -327,10 +327,11 @@ pub fn lta_star_with_corners(
 }
 
 /// The shortest path from `start` to `goal` through cell centres, moving between
-/// 8-neighbours along segments valid under SPEC's rule: an axis move needs the target cell
-/// free, a diagonal move all four cells of its 2×2 block (the segment crosses their common
-/// lattice corner). Each end joins its own cell's centre by a valid segment, or there is no
-/// path. A* with the octile heuristic; `expanded` counts the cells expanded.
+/// 8-neighbours along segments valid under the validity rule (docs/conventions.md): an axis
+/// move needs the target cell free, a diagonal move all four cells of its 2×2 block (the
+/// segment crosses their common lattice corner). Each end joins its own cell's centre by a
+/// valid segment, or there is no path. A* with the octile heuristic; `expanded` counts the
+/// cells expanded.
 ///
 /// Complete: two free cells are joined by a valid path exactly when they are edge-connected
 /// through free cells (`cnrrt_grid::Regions`), and axis moves alone follow any such chain.
@@ -468,7 +469,8 @@ thread_local! {
 /// The heuristic of every point in `points` ([`heuristic`]), from one grid fill: the grid
 /// distance from the goal's cell, in fifths of a cell, over 8-connected moves between free
 /// cells, 5 along an axis and 7 on a diagonal, diagonals allowed whenever the target is free
-/// (a relaxation of SPEC's rule). Dial's bucket queue, linear in the cells it settles.
+/// (a relaxation of the validity rule, docs/conventions.md). Dial's bucket queue, linear in
+/// the cells it settles.
 ///
 /// The fill stops once `stop_at`'s cell is settled, at distance `F`: every cell not settled
 /// then is at least `F` away and reads as `F` (a valid lower bound, still consistent — see
@@ -772,7 +774,8 @@ fn nalgebra_distance(a: &Point, b: &Point) -> f64 {
 }
 
 /// The full visibility graph: every corner plus start and goal, an edge between every pair
-/// whose segment is valid under SPEC.md's rule, weighted by Euclidean length.
+/// whose segment is valid under the validity rule (docs/conventions.md), weighted by
+/// Euclidean length.
 ///
 /// Building it costs one segment check per pair of nodes (quadratic): it is the reference
 /// LTA* is tested against, and a tool for small maps.

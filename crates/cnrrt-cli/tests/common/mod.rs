@@ -18,8 +18,9 @@ pub fn scratch(name: &str) -> PathBuf {
     dir
 }
 
-/// SPEC's error contract: non-zero exit, exactly one line on stderr, starting `error: ` and
-/// containing every needle, nothing on stdout, and no panic.
+/// The error contract of docs/conventions.md ("The command-line contract"): non-zero exit,
+/// exactly one line on stderr, starting `error: ` and containing every needle, nothing on
+/// stdout, and no panic.
 #[track_caller]
 pub fn assert_fails(out: &Output, needles: &[&str]) {
     let stderr = String::from_utf8_lossy(&out.stderr);

@@ -128,7 +128,8 @@ pub fn parse_ros_yaml(bytes: &[u8]) -> Result<RosMapInfo, MapErrorKind> {
 }
 
 impl RosMapInfo {
-    /// Whether a grey pixel value is occupied; unknown counts as occupied (SPEC.md).
+    /// Whether a grey pixel value is occupied; unknown counts as occupied
+    /// (docs/conventions.md "File formats").
     pub fn is_occupied(&self, pixel: u8) -> bool {
         let occupancy = match self.mode {
             RosMode::Raw => {
