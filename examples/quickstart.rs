@@ -8,7 +8,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let predictor = cnrrt::load_predictor(None)?; // fixtures/models/guidance.onnx, or $CNRRT_MODEL
     let kind: PlannerKind = "convex-neural-rrt-star".parse()?;
     let profile = Profile::default(); // practical; Profile::Paper for the paper's numbers
-    let (config, options) = (profile.config(kind, &query.problem), profile.guided_options());
+    let config = profile.config(kind, &query.problem);
+    let options = profile.guided_options();
     let s = cnrrt::plan_guided(kind, &query, &predictor, &options, &config, 1)?;
     println!(
         "{kind}: success {}, length {:.1} cells, {:.1} ms",
