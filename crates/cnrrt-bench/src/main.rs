@@ -137,47 +137,7 @@ enum Command {
     /// Both profiles of the sampling planners over the fixtures, the map families and the
     /// Moving AI street maps, against LTA* (practical.md and practical.json; with --ablate
     /// also practical-ablation.md).
-    Reliability {
-        /// `eval` (the committed sets: the figures to report) or `tune` (generated from seeds
-        /// of their own: for choosing settings).
-        #[arg(long, default_value = "eval")]
-        collection: String,
-        /// Seeds per variant and problem.
-        #[arg(long, default_value_t = 10)]
-        seeds: u64,
-        /// Maps per generated set (tune only; eval uses the committed files).
-        #[arg(long, default_value_t = 20)]
-        maps: usize,
-        /// Queries per Moving AI map size.
-        #[arg(long, default_value_t = 10)]
-        movingai_queries: usize,
-        /// Only sets whose name contains this (e.g. `movingai`, `fixtures`, `maze`).
-        #[arg(long)]
-        only: Option<String>,
-        /// Planners (comma-separated names).
-        #[arg(
-            long,
-            default_value = "rrt-star,neural-rrt-star,neural-informed-rrt-star,convex-neural-rrt-star",
-            value_delimiter = ','
-        )]
-        planners: Vec<PlannerKind>,
-        /// Profiles (comma-separated: paper, practical).
-        #[arg(long, default_value = "paper,practical", value_delimiter = ',')]
-        profiles: Vec<cnrrt::Profile>,
-        /// Also run Convex-Neural RRT*'s practical profile with each ingredient switched off.
-        #[arg(long)]
-        ablate: bool,
-        /// Practical numbers to change, `name=value` (names of `cnrrt::PracticalSettings`),
-        /// for tuning.
-        #[arg(long = "practical", value_delimiter = ',')]
-        practical: Vec<String>,
-        /// Guidance model (default: the facade's lookup).
-        #[arg(long)]
-        model: Option<PathBuf>,
-        /// Output folder.
-        #[arg(long, default_value = "docs/results")]
-        out: PathBuf,
-    },
+    Reliability(cnrrt_bench::reliability_report::ReliabilityArgs),
     /// The seeded stress sweep (stress.md): every planner on generated problems across
     /// densities, margins and sizes, each result checked against the invariants of
     /// `cnrrt_bench::stress`; exits non-zero when any is broken.
@@ -260,33 +220,7 @@ fn execute(cli: Cli) -> Result<(), Box<dyn std::error::Error>> {
             model,
             out,
         } => scaling(data, queries, seeds, model, out),
-        Command::Reliability {
-            collection,
-            seeds,
-            maps,
-            movingai_queries,
-            only,
-            planners,
-            profiles,
-            ablate,
-            practical,
-            model,
-            out,
-        } => cnrrt_bench::reliability_report::reliability(
-            cnrrt_bench::reliability_report::ReliabilityArgs {
-                collection,
-                seeds,
-                maps,
-                movingai_queries,
-                only,
-                planners,
-                profiles,
-                ablate,
-                practical,
-                model,
-                out,
-            },
-        ),
+        Command::Reliability(args) => cnrrt_bench::reliability_report::reliability(args),
         Command::Stress {
             problems,
             first_seed,

@@ -9,29 +9,46 @@ use std::fmt::Write as _;
 use std::path::PathBuf;
 
 /// The command line of `cnrrt-bench reliability`.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, clap::Args)]
 pub struct ReliabilityArgs {
-    /// `eval` or `tune`.
+    /// `eval` (the committed sets: the figures to report) or `tune` (generated from seeds of
+    /// their own: for choosing settings).
+    #[arg(long, default_value = "eval")]
     pub collection: String,
     /// Seeds per variant and problem.
+    #[arg(long, default_value_t = 10)]
     pub seeds: u64,
-    /// Maps per generated set (tune).
+    /// Maps per generated set (tune only; eval uses the committed files).
+    #[arg(long, default_value_t = 20)]
     pub maps: usize,
-    /// Queries per Moving AI size.
+    /// Queries per Moving AI map size.
+    #[arg(long, default_value_t = 10)]
     pub movingai_queries: usize,
-    /// Only sets whose name contains this.
+    /// Only sets whose name contains this (e.g. `movingai`, `fixtures`, `maze`).
+    #[arg(long)]
     pub only: Option<String>,
-    /// Planners.
+    /// Planners (comma-separated names).
+    #[arg(
+        long,
+        default_value = "rrt-star,neural-rrt-star,neural-informed-rrt-star,convex-neural-rrt-star",
+        value_delimiter = ','
+    )]
     pub planners: Vec<PlannerKind>,
-    /// Profiles.
+    /// Profiles (comma-separated: paper, practical).
+    #[arg(long, default_value = "paper,practical", value_delimiter = ',')]
     pub profiles: Vec<Profile>,
-    /// Add the ablation rows.
+    /// Also run Convex-Neural RRT*'s practical profile with each ingredient switched.
+    #[arg(long)]
     pub ablate: bool,
-    /// `name=value` changes to the practical numbers.
+    /// Practical numbers to change, `name=value` (names of `cnrrt::PracticalSettings`), for
+    /// tuning.
+    #[arg(long = "practical", value_delimiter = ',')]
     pub practical: Vec<String>,
-    /// Model path.
+    /// Guidance model (default: the facade's lookup).
+    #[arg(long)]
     pub model: Option<PathBuf>,
     /// Output folder.
+    #[arg(long, default_value = "docs/results")]
     pub out: PathBuf,
 }
 
