@@ -308,14 +308,50 @@ pub struct ReliabilityRun {
     pub inference_s: Option<f64>,
 }
 
-/// Runs every variant on every problem with seeds `0..seeds`, one at a time. The model
-/// predicts once per problem and that prediction (and its measured time) serves every seed
-/// and variant; LTA* runs three times per problem and its median time is reported.
+/// Where the learned planners' regions come from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MaskSource {
+    /// The shipped model's prediction (its inference time counted).
+    Model,
+    /// The training label, made from the exact answer: discs around the LTA* waypoints and
+    /// a band along the LTA* path (`cnrrt_dataset::waypoint_mask`, `path_mask`), at no time
+    /// cost. The gap between the two is the model's share of a failure.
+    Label,
+}
+
+impl std::str::FromStr for MaskSource {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "model" => Ok(MaskSource::Model),
+            "label" => Ok(MaskSource::Label),
+            _ => Err(format!(
+                "unknown mask source {s:?}; expected model or label"
+            )),
+        }
+    }
+}
+
+/// The label of [`MaskSource::Label`] for `query`, from its LTA* solution.
+pub fn label_prediction(query: &Query, lta: &cnrrt::lta::LtaSolution) -> cnrrt::Prediction {
+    let grid = &query.planning;
+    let ones = |m: Vec<u8>| m.into_iter().map(f32::from).collect::<Vec<f32>>();
+    let waypoint = ones(cnrrt_dataset::waypoint_mask(grid, lta.waypoints()));
+    let path = ones(cnrrt_dataset::path_mask(grid, &lta.solution.path));
+    cnrrt::Prediction::from_probabilities(grid.width(), grid.height(), waypoint, path)
+        .expect("masks of the grid's size")
+}
+
+/// Runs every variant on every problem with seeds `0..seeds`, one at a time. The regions
+/// are predicted once per problem (or made from the label) and serve every seed and
+/// variant, the prediction's measured time added to each run; LTA* runs three times per
+/// problem and its median time is reported.
 pub fn run_reliability(
     problems: &[SetProblem],
     variants: &[Variant],
     seeds: u64,
     predictor: &cnrrt::Predictor,
+    source: MaskSource,
     mut progress: impl FnMut(usize),
 ) -> Result<(Vec<ReliabilityRun>, Vec<ReliabilityRun>), BenchError> {
     use cnrrt::PlannerKind;
@@ -348,7 +384,14 @@ pub fn run_reliability(
             time_s: lta[1].elapsed.as_secs_f64(),
             inference_s: None,
         });
-        let prediction = cnrrt::predict_regions(predictor, &p.query).map_err(failed)?;
+        let prediction = match source {
+            MaskSource::Model => cnrrt::predict_regions(predictor, &p.query).map_err(failed)?,
+            MaskSource::Label => {
+                let exact = cnrrt::lta::lta_star(&p.query.planning, &p.query.problem)
+                    .map_err(|e| failed(cnrrt::PlanError::from(e)))?;
+                label_prediction(&p.query, &exact)
+            }
+        };
         for v in variants {
             let (config, guided) = v.options(&p.query);
             for seed in 0..seeds {

@@ -1,7 +1,7 @@
 //! `cnrrt-bench reliability`: runs [`crate::reliability`] and writes practical.md (and the
 //! ablation table) with the command, the machine and every practical number used.
 use crate::reliability::{
-    Collection, ReliabilityRun, Variant, collection_problems, median, run_reliability,
+    Collection, MaskSource, ReliabilityRun, Variant, collection_problems, median, run_reliability,
 };
 use crate::{progress_bar, provenance};
 use cnrrt::{PlannerKind, PracticalSettings, Profile};
@@ -44,6 +44,10 @@ pub struct ReliabilityArgs {
     /// tuning.
     #[arg(long = "practical", value_delimiter = ',')]
     pub practical: Vec<String>,
+    /// Where the learned planners' regions come from: `model` (the prediction) or `label`
+    /// (the training label made from the LTA* answer: the oracle ablation).
+    #[arg(long, default_value = "model")]
+    pub mask_source: MaskSource,
     /// Guidance model (default: the facade's lookup).
     #[arg(long)]
     pub model: Option<PathBuf>,
@@ -301,9 +305,14 @@ pub fn reliability(args: ReliabilityArgs) -> Result<(), Failure> {
         }
     }
     let bar = progress_bar(problems.len() * variants.len() * args.seeds as usize);
-    let (runs, optimum) = run_reliability(&problems, &variants, args.seeds, &predictor, |d| {
-        bar.set_position(d as u64)
-    })?;
+    let (runs, optimum) = run_reliability(
+        &problems,
+        &variants,
+        args.seeds,
+        &predictor,
+        args.mask_source,
+        |d| bar.set_position(d as u64),
+    )?;
     bar.finish_and_clear();
 
     let mut sets: Vec<String> = Vec::new();
@@ -329,13 +338,20 @@ pub fn reliability(args: ReliabilityArgs) -> Result<(), Failure> {
     if args.ablate {
         command.push_str(" --ablate");
     }
+    if args.mask_source == MaskSource::Label {
+        command.push_str(" --mask-source label");
+    }
     if !args.practical.is_empty() {
         write!(command, " --practical {}", args.practical.join(","))?;
     }
     let mut md = String::new();
+    let source = match args.mask_source {
+        MaskSource::Model => "the model's prediction",
+        MaskSource::Label => "the LTA* label as the mask (the oracle ablation)",
+    };
     writeln!(
         md,
-        "# Both profiles against the LTA* optimum ({} collection)\n",
+        "# Both profiles against the LTA* optimum ({} collection, {source})\n",
         args.collection
     )?;
     writeln!(md, "Regenerate: `{command}`.\n")?;
@@ -350,7 +366,13 @@ pub fn reliability(args: ReliabilityArgs) -> Result<(), Failure> {
     )?;
     writeln!(
         md,
-        "Every successful path is re-checked by the brute-force validity reference (`invalid paths` must be 0). Length / LTA* is over successful runs; LTA* is the exact optimum over convex corners, so a tightened path may be a little shorter (ratio below 1). Time is the whole query, corner extraction and inference included; the model predicts once per problem and that measured time is added to each run.\n"
+        "Every successful path is re-checked by the brute-force validity reference (`invalid paths` must be 0). Length / LTA* is over successful runs; LTA* is the exact optimum over convex corners, so a tightened path may be a little shorter (ratio below 1). Time is the whole query, corner extraction and inference included; {}\n",
+        match args.mask_source {
+            MaskSource::Model =>
+                "the model predicts once per problem and that measured time is added to each run.",
+            MaskSource::Label =>
+                "the label is made from the LTA* answer outside the timed query (inference 0), so the times are planning only.",
+        }
     )?;
     writeln!(md, "## Convex-Neural RRT* per set\n")?;
     writeln!(
@@ -397,9 +419,11 @@ pub fn reliability(args: ReliabilityArgs) -> Result<(), Failure> {
         table_row(&mut md, "lta-star", &row(&lta))?;
     }
     std::fs::create_dir_all(&args.out)?;
-    let stem = match collection {
-        Collection::Eval => "practical",
-        Collection::Tune => "practical-tune",
+    let stem = match (collection, args.mask_source) {
+        (Collection::Eval, MaskSource::Model) => "practical",
+        (Collection::Tune, MaskSource::Model) => "practical-tune",
+        (Collection::Eval, MaskSource::Label) => "practical-label",
+        (Collection::Tune, MaskSource::Label) => "practical-tune-label",
     };
     if args.ablate {
         let mut ab = String::new();
