@@ -177,7 +177,7 @@ enum Command {
         /// Output folder.
         #[arg(long)]
         out: PathBuf,
-        /// Maps to generate (densities cycle sparse, medium, hard).
+        /// Maps to generate (kinds cycle sparse, medium, hard, then each of --families).
         #[arg(long, default_value_t = 400)]
         maps: usize,
         /// Start-goal pairs per map.
@@ -186,6 +186,14 @@ enum Command {
         /// Seed of the first map (map i uses first_seed + i).
         #[arg(long, default_value_t = 10_000)]
         first_seed: u64,
+        /// Map families to mix in (comma-separated: thin-walls, maze, curved, rooms,
+        /// city-crop); none by default.
+        #[arg(long, value_delimiter = ',')]
+        families: Vec<cnrrt_corners::families::Family>,
+        /// City maps the city-crop family crops (comma-separated files), e.g.
+        /// fixtures/movingai/Berlin_0_1024.map.
+        #[arg(long, value_delimiter = ',')]
+        cities: Vec<PathBuf>,
     },
     /// Regenerate the evaluation maps of the families unlike the benchmark generator's
     /// (thin walls, mazes, curved obstacles, rooms, city crops) into a folder
@@ -550,11 +558,16 @@ fn run(cli: Cli) -> Result<(), Failure> {
             maps,
             pairs,
             first_seed,
+            families,
+            cities,
         } => {
+            let cities = cities.iter().map(load).collect::<Result<Vec<_>, _>>()?;
             let options = cnrrt_dataset::DatasetOptions {
                 maps,
                 pairs_per_map: pairs,
                 first_seed,
+                families,
+                cities,
                 ..Default::default()
             };
             let bar = indicatif::ProgressBar::new(maps as u64);

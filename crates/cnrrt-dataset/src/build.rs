@@ -2,6 +2,7 @@
 use crate::encoding::{encode_input, path_mask, waypoint_mask};
 use crate::npy;
 use cnrrt_core::{Point, Problem, SeededRng};
+use cnrrt_corners::families::{Family, city_crop, generate_family_map};
 use cnrrt_corners::generate::{
     Density, GenerateError, GeneratorOptions, generate_map, sample_pairs,
 };
@@ -14,8 +15,13 @@ use std::time::Instant;
 /// What to generate. [`Default`]: 400 maps (densities in turn) × 10 pairs, margin 2.
 #[derive(Clone, Debug, PartialEq)]
 pub struct DatasetOptions {
-    /// Maps to generate; densities cycle sparse, medium, hard.
+    /// Maps to generate; the kinds cycle: sparse, medium, hard, then each of `families`.
     pub maps: usize,
+    /// Map families mixed in after the three densities (none by default, the paper's data).
+    /// [`Family::CityCrop`] crops `cities` in turn and needs at least one.
+    pub families: Vec<Family>,
+    /// Source maps of the city crops (large street maps, e.g. Berlin_0_1024).
+    pub cities: Vec<OccupancyGrid>,
     /// Start–goal pairs per map (paper: 10).
     pub pairs_per_map: usize,
     /// Seed of the first map; map `i` uses `first_seed + i`. The default, 10 000, keeps clear
@@ -29,6 +35,8 @@ impl Default for DatasetOptions {
     fn default() -> Self {
         Self {
             maps: 400,
+            families: Vec::new(),
+            cities: Vec::new(),
             pairs_per_map: 10,
             first_seed: 10_000,
             generator: GeneratorOptions::default(),
@@ -59,11 +67,31 @@ impl Split {
     }
 }
 
+/// Which generator made a map.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MapKind {
+    /// The benchmark generator's polygons at a density.
+    Polygons(Density),
+    /// A map family (`cnrrt_corners::families`).
+    Family(Family),
+}
+
+impl MapKind {
+    /// The kinds map `i` cycles through.
+    fn of(i: usize, families: &[Family]) -> Self {
+        let n = 3 + families.len();
+        match i % n {
+            k if k < 3 => MapKind::Polygons(Density::ALL[k]),
+            k => MapKind::Family(families[k - 3]),
+        }
+    }
+}
+
 /// One generated map.
 #[derive(Clone, Debug, PartialEq)]
 pub struct MapRecord {
-    /// Generator density.
-    pub density: Density,
+    /// The generator and its density or family.
+    pub kind: MapKind,
     /// Generator seed.
     pub seed: u64,
     /// The planning grid (inflated by the margin).
@@ -114,6 +142,9 @@ pub enum DatasetError {
     /// Zero maps or pairs.
     #[error("{0} = 0; expected at least 1")]
     Zero(&'static str),
+    /// City crops were asked for without a source map.
+    #[error("the city-crop family needs at least one source map; pass a city map (--cities)")]
+    NoCity,
     /// A file could not be written.
     #[error("{path}: cannot write: {source}")]
     Io {
@@ -125,10 +156,17 @@ pub enum DatasetError {
 }
 
 fn make_map(i: usize, o: &DatasetOptions) -> Result<(MapRecord, Vec<Sample>), DatasetError> {
-    let density = Density::ALL[i % 3];
+    let kind = MapKind::of(i, &o.families);
     let seed = o.first_seed + i as u64;
-    let map = generate_map(density, seed, &o.generator)?;
-    let planning = map.planning;
+    let planning = match kind {
+        MapKind::Polygons(density) => generate_map(density, seed, &o.generator)?.planning,
+        MapKind::Family(Family::CityCrop) => {
+            let crops = (i / (3 + o.families.len())) % o.cities.len().max(1);
+            let city = o.cities.get(crops).ok_or(DatasetError::NoCity)?;
+            city_crop(city, seed, &o.generator)?.planning
+        }
+        MapKind::Family(family) => generate_family_map(family, seed, &o.generator)?.planning,
+    };
     let mut rng = SeededRng::new(seed ^ 0x0da7_a5e7);
     let pairs = sample_pairs(&planning, o.pairs_per_map, &o.generator, &mut rng);
     let width = planning.width();
@@ -153,7 +191,7 @@ fn make_map(i: usize, o: &DatasetOptions) -> Result<(MapRecord, Vec<Sample>), Da
     }
     Ok((
         MapRecord {
-            density,
+            kind,
             seed,
             planning,
             split: Split::of(i),
@@ -173,6 +211,9 @@ pub fn build(
     }
     if options.pairs_per_map == 0 {
         return Err(DatasetError::Zero("pairs_per_map"));
+    }
+    if options.families.contains(&Family::CityCrop) && options.cities.is_empty() {
+        return Err(DatasetError::NoCity);
     }
     let started = Instant::now();
     let done = std::sync::atomic::AtomicUsize::new(0);
@@ -209,6 +250,7 @@ struct Index<'a> {
     pairs_per_map: usize,
     margin: f64,
     first_seed: u64,
+    families: Vec<&'static str>,
     generation_seconds: f64,
     encoding: &'static str,
     files: serde_json::Value,
@@ -318,6 +360,7 @@ pub fn write(data: &Dataset, dir: &Path) -> Result<(), DatasetError> {
         pairs_per_map: data.options.pairs_per_map,
         margin: data.options.generator.margin,
         first_seed: data.options.first_seed,
+        families: data.options.families.iter().map(|f| f.name()).collect(),
         generation_seconds: data.seconds,
         encoding: "3 channels: free, occupied (planning grid), start/goal discs of radius 3",
         files: serde_json::json!({
@@ -336,7 +379,14 @@ pub fn write(data: &Dataset, dir: &Path) -> Result<(), DatasetError> {
         map_list: data
             .maps
             .iter()
-            .map(|m| serde_json::json!({"density": m.density, "seed": m.seed, "split": m.split}))
+            .map(|m| match m.kind {
+                MapKind::Polygons(d) => {
+                    serde_json::json!({"density": d, "seed": m.seed, "split": m.split})
+                }
+                MapKind::Family(f) => {
+                    serde_json::json!({"family": f, "seed": m.seed, "split": m.split})
+                }
+            })
             .collect(),
         _marker: std::marker::PhantomData,
     };

@@ -18,7 +18,9 @@ mod build;
 mod encoding;
 pub mod npy;
 
-pub use build::{Dataset, DatasetError, DatasetOptions, MapRecord, Sample, Split, build, write};
+pub use build::{
+    Dataset, DatasetError, DatasetOptions, MapKind, MapRecord, Sample, Split, build, write,
+};
 pub use encoding::{
     CHANNELS, ENDPOINT_RADIUS, PATH_RADIUS, WAYPOINT_RADIUS, encode_input, path_mask, waypoint_mask,
 };

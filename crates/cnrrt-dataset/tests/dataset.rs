@@ -166,3 +166,54 @@ fn files_are_valid_npy_with_the_documented_shapes() {
     assert_eq!(index["splits"]["train"], serde_json::json!([0, 1, 2]));
     assert!(npy::write(&mut Vec::new(), &[2, 2], &[1u8, 2, 3]).is_err());
 }
+
+/// With families, the map kinds cycle densities then families, each map is the family
+/// generator's map for its seed, every label comes from a valid LTA* path, and city crops
+/// without a source are a typed error.
+#[test]
+fn families_mix_in_and_regenerate_from_their_seeds() {
+    use cnrrt_corners::families::{Family, city_crop, generate_family_map};
+    use cnrrt_dataset::{DatasetError, MapKind};
+    let city = OccupancyGrid::from_fn(300, 260, |r, c| r % 37 < 6 && c % 41 > 12).unwrap();
+    let options = DatasetOptions {
+        maps: 16,
+        pairs_per_map: 2,
+        families: vec![Family::Maze, Family::CityCrop],
+        cities: vec![city.clone()],
+        ..DatasetOptions::default()
+    };
+    let data = build(&options, |_| {}).unwrap();
+    let g = &options.generator;
+    for (i, m) in data.maps.iter().enumerate() {
+        let seed = options.first_seed + i as u64;
+        assert_eq!(m.seed, seed);
+        match (i % 5, m.kind) {
+            (3, MapKind::Family(Family::Maze)) => {
+                assert_eq!(
+                    m.planning,
+                    generate_family_map(Family::Maze, seed, g).unwrap().planning
+                )
+            }
+            (4, MapKind::Family(Family::CityCrop)) => {
+                assert_eq!(m.planning, city_crop(&city, seed, g).unwrap().planning)
+            }
+            (k, MapKind::Polygons(_)) if k < 3 => {}
+            (k, kind) => panic!("map {i} (slot {k}) is {kind:?}"),
+        }
+    }
+    for s in &data.samples {
+        let planning = &data.maps[s.map].planning;
+        let mut path = vec![s.start];
+        path.extend(&s.waypoints);
+        path.push(s.goal);
+        assert!(cnrrt_grid::reference::is_valid_path_brute_force(
+            planning, &path
+        ));
+        assert!((cnrrt_core::path_length(&path) - s.length).abs() < 1e-6);
+    }
+    let no_city = DatasetOptions {
+        cities: Vec::new(),
+        ..options
+    };
+    assert!(matches!(build(&no_city, |_| {}), Err(DatasetError::NoCity)));
+}
