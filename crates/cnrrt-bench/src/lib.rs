@@ -361,3 +361,70 @@ pub mod plot;
 pub mod reliability;
 pub mod reliability_report;
 pub mod stress;
+
+/// RRT* settings as a table prints them, written from the values (never a fixed string).
+///
+/// ```
+/// let c = cnrrt::PlannerKind::ConvexNeuralRrtStar.paper_config();
+/// let text = cnrrt_bench::config_text(&c);
+/// assert!(text.starts_with("1000 iterations, η = 5, r_near = 7, goal bias 0.05"));
+/// assert!(text.contains("early stop when the cost improves by less than 0.01 cells over 100 iterations"));
+/// ```
+pub fn config_text(c: &cnrrt::core::RrtStarConfig) -> String {
+    let mut t = format!(
+        "{} iterations, η = {}, r_near = {}, goal bias {}",
+        c.max_iterations, c.step, c.radius, c.goal_bias
+    );
+    if let Some(g) = c.shrinking_radius {
+        t += &format!(" (shrinking as {g:.1}·√(ln n / n))");
+    }
+    if let Some(e) = c.early_stop {
+        t += &format!(
+            ", early stop when the cost improves by less than {} cells over {} iterations",
+            e.epsilon, e.window
+        );
+    }
+    for (on, name) in [
+        (c.shortcut, "shortcut"),
+        (c.tighten, "tightening"),
+        (c.extend_to_reachable, "reachable extension"),
+    ] {
+        if on {
+            t += &format!(", {name}");
+        }
+    }
+    if let Some(limit) = c.time_limit {
+        t += &format!(", time limit {limit:?}");
+    }
+    t
+}
+
+/// The learned planners' sampling probabilities, written from the values.
+///
+/// ```
+/// let text = cnrrt_bench::sampler_text(&cnrrt::SamplerOptions::default());
+/// assert_eq!(text, "Neural α = 0.5; Convex-Neural α_explore = 0.2, α_pred = 0.5");
+/// ```
+pub fn sampler_text(s: &cnrrt::SamplerOptions) -> String {
+    let mut t = format!(
+        "Neural α = {}; Convex-Neural α_explore = {}, α_pred = {}",
+        s.neural_alpha, s.alpha_explore, s.alpha_pred
+    );
+    if s.uniform_share > 0.0 {
+        t += &format!(", uniform share {}", s.uniform_share);
+    }
+    if s.corner_jitter > 0.0 {
+        t += &format!(", corner jitter {} cells", s.corner_jitter);
+    }
+    if let Some(after) = s.rescue_after {
+        let region = match s.rescue_region {
+            cnrrt::RescueRegion::Uniform => "uniform samples",
+            cnrrt::RescueRegion::PathRegion => "Neural RRT*'s sampler on the predicted path region",
+        };
+        t += &format!(
+            ", rescue after {after} iterations without a path ({} of the samples from {region})",
+            s.rescue_share
+        );
+    }
+    t
+}

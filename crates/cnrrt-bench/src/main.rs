@@ -4,6 +4,7 @@
 //! against the LTA* optimum (docs/results/neural-quality.md).
 use clap::{Parser, Subcommand};
 use cnrrt::PlannerKind;
+use cnrrt::core::RrtStarConfig;
 use cnrrt_bench::{
     DENSITIES, PAPER_PLANNERS, Protocol, Run, SAMPLING_PLANNERS, Stat, density_name,
     fixture_problems, progress_bar, provenance, run, summarise,
@@ -437,9 +438,18 @@ fn quality(
     writeln!(md, "Machine: {}.  ", provenance())?;
     writeln!(
         md,
-        "Model: `{}` ({:.0} ms to load). Parameters: the paper's (1000 iterations, η = 5, r_near = 7, goal bias 0.05; Neural RRT* α = 0.5; Convex-Neural RRT* α_explore = 0.2, α_pred = 0.5, early stop when the cost improves by less than 0.01 cells over 100 iterations); margin 2; {seeds} seeds per planner and map; LTA* once (deterministic).\n",
+        "Model: `{}` ({:.0} ms to load). Parameters: RRT*, Neural and Neural Informed RRT*: {}; Convex-Neural RRT*: {}; {}; margin 2; {seeds} seeds per planner and map; LTA* once (deterministic).\n",
         predictor.name(),
-        predictor.load_time().as_secs_f64() * 1e3
+        predictor.load_time().as_secs_f64() * 1e3,
+        cnrrt_bench::config_text(&RrtStarConfig {
+            shortcut,
+            ..PlannerKind::RrtStar.paper_config()
+        }),
+        cnrrt_bench::config_text(&RrtStarConfig {
+            shortcut,
+            ..PlannerKind::ConvexNeuralRrtStar.paper_config()
+        }),
+        cnrrt_bench::sampler_text(&sampler),
     )?;
     writeln!(md, "## By difficulty\n")?;
     writeln!(
@@ -576,7 +586,10 @@ fn paper(
     writeln!(md, "Machine: {}.  ", provenance())?;
     writeln!(
         md,
-        "Parameters: the paper's (1000 iterations, η = 5, r_near = 7, goal bias 0.05, margin 2; Neural α = 0.5; Convex-Neural α_explore = 0.2, α_pred = 0.5 with early stop); {seeds} seeds; LTA* once (deterministic). Time includes inference for the learned planners. Mean ± std; length and smoothness over successful runs.\n"
+        "Parameters: RRT*, Neural and Neural Informed RRT*: {}; Convex-Neural RRT*: {}; {}; margin 2; {seeds} seeds; LTA* once (deterministic). Time includes inference for the learned planners. Mean ± std; length and smoothness over successful runs.\n",
+        cnrrt_bench::config_text(&PlannerKind::RrtStar.paper_config()),
+        cnrrt_bench::config_text(&PlannerKind::ConvexNeuralRrtStar.paper_config()),
+        cnrrt_bench::sampler_text(&protocol.guided.sampler),
     )?;
     let mut csv = String::from(
         "scope,planner,runs,success_rate,length_mean,length_std,time_s_mean,time_s_std,smoothness_mean,smoothness_std\n",
@@ -1074,7 +1087,8 @@ fn scaling(
     writeln!(md, "Machine: {}.  ", provenance())?;
     writeln!(
         md,
-        "Margin 0 (the maps are already the planning grids), paper parameters (1000 iterations, η = 5, r_near = 7): the step and radius are in cells, so the larger maps need more of them and RRT* variants with a fixed budget fail more often. The 224×224 model sees each map downscaled by max(w, h)/224 (docs/decisions.md) and its prediction is brought back by nearest neighbour. {queries} queries per map from the longest .scen buckets, {seeds} seeds each (LTA* once). Time includes corner extraction and inference.\n"
+        "Margin 0 (the maps are already the planning grids), paper parameters ({}): the step and radius are in cells, so the larger maps need more of them and RRT* variants with a fixed budget fail more often. The 224×224 model sees each map downscaled by max(w, h)/224 (docs/decisions.md) and its prediction is brought back by nearest neighbour. {queries} queries per map from the longest .scen buckets, {seeds} seeds each (LTA* once). Time includes corner extraction and inference.\n",
+        cnrrt_bench::config_text(&PlannerKind::RrtStar.paper_config())
     )?;
     writeln!(
         md,

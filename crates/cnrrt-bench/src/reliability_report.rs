@@ -358,11 +358,14 @@ pub fn reliability(args: ReliabilityArgs) -> Result<(), Failure> {
     writeln!(md, "Machine: {}.  ", provenance())?;
     writeln!(
         md,
-        "Model: `{}`. {} problems, {} seeds per variant (LTA* three times, its median time). The practical profile's numbers: {}. The paper profile: 1000 iterations, η = 5, r_near = 7, goal bias 0.05, Neural α = 0.5, α_explore = 0.2, α_pred = 0.5, Convex-Neural RRT*'s early stop (0.01 cells over 100 iterations), no post-processing.\n",
+        "Model: `{}`. {} problems, {} seeds per variant (LTA* three times, its median time). The practical profile's numbers: {}. The paper profile: RRT*, Neural and Neural Informed RRT*: {}; Convex-Neural RRT*: {}; {}; no post-processing.\n",
         predictor.name(),
         problems.len(),
         args.seeds,
-        settings_text(&settings)
+        settings_text(&settings),
+        crate::config_text(&PlannerKind::RrtStar.paper_config()),
+        crate::config_text(&PlannerKind::ConvexNeuralRrtStar.paper_config()),
+        crate::sampler_text(&Profile::Paper.sampler_options()),
     )?;
     writeln!(
         md,
