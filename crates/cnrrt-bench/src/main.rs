@@ -915,7 +915,7 @@ fn sensitivity(
     use cnrrt::corners::generate::{GeneratorOptions, generate_map, sample_pairs};
     use cnrrt_bench::plot::heatmap;
     let predictor = cnrrt::load_predictor(model.as_deref())?;
-    let alpha_pred = [0.1, 0.3, 0.5, 0.7, 0.9];
+    let alpha_pred = [0.0, 0.1, 0.3, 0.5, 0.7, 0.9]; // 0: no preference for predicted corners (§4.3)
     let alpha_explore = [0.0, 0.1, 0.2, 0.3, 0.4];
     let options = GeneratorOptions::default();
     let kind = PlannerKind::ConvexNeuralRrtStar;

@@ -3,7 +3,7 @@
 //! with the LTA* optimum (`cnrrt-bench reliability`, docs/results/practical.md).
 //!
 //! Two collections of problems exist, and settings are chosen only on the first:
-//! - **tune**: made on the fly from seeds no committed file uses (polygon maps of seeds
+//! - **tune**: made on the fly from seeds no evaluation set uses (polygon maps of seeds
 //!   50 000+, synthetic family maps of seeds 60 000+, and generated planning grids of seeds
 //!   70 000+ scaled up 1×, 2× and 4× in place of the street maps). No city is tuned on, so
 //!   the city crops and the Berlin maps are held out entirely;
