@@ -11,7 +11,8 @@ use std::path::Path;
 /// How a prediction becomes guidance.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct GuidedOptions {
-    /// Probability at or above which a cell is in the predicted region (paper: 0.5).
+    /// Probability at or above which a cell is in the predicted region (0.5; the paper states
+    /// none).
     pub threshold: f32,
     /// Noise on the predicted corners of Convex-Neural RRT* (paper §4.5); drawn from the
     /// plan's seed, so a seed fixes the noise too.

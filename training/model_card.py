@@ -85,6 +85,21 @@ which the training command writes, and the criterion results of
   `output.npy` within 1e-4, and checks that the Python input equals the Rust encoding of the same
   regenerated sample.
 
+## Departures from the paper's training
+The paper (§3.6) trains its predictor on 4 000 maps × 10 pairs with a frozen ImageNet ResNet50
+encoder; nothing pretrained can be downloaded here and training must fit two CPU cores, so:
+
+| | the paper | this model |
+|---|---|---|
+| data | 4 000 maps, 40 000 samples | {d['maps']} maps, {d['samples']} samples ({d['train_samples']} for training) |
+| epochs | 100 | {t['epochs']} |
+| batch | 128 | {t['batch']} |
+| optimiser | Adam, learning rate 10⁻³ | {t['optimizer']}, learning rate {t['lr']} |
+| loss | cross-entropy with class-balancing weights | BCE with positive weights {', '.join(f'{w:.1f}' for w in t['pos_weight'])} (√(negatives/positives) per channel) + soft Dice |
+| encoder | ResNet50 pretrained on ImageNet, frozen; only the decoder trained | a small U-Net trained from scratch (base 12 channels, {card['parameters']:,} parameters) |
+| models | one U-Net per mask (224×224×1 output) | one U-Net with two output channels (waypoint and path regions) |
+| threshold | not stated | 0.5 (the cnrrt choice, docs/decisions.md) |
+
 ## Speed
 {speed}
 ## Known limits

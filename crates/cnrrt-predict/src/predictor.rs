@@ -149,7 +149,8 @@ impl Prediction {
         &self.channels[kind.channel()]
     }
 
-    /// The cells whose probability is at least `threshold` (the paper thresholds at 0.5).
+    /// The cells whose probability is at least `threshold` (the paper states no threshold; the
+    /// planners use 0.5, docs/decisions.md).
     pub fn mask(&self, kind: MaskKind, threshold: f32) -> Mask {
         let cells = self
             .probabilities(kind)
