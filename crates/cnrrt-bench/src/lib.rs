@@ -287,8 +287,12 @@ pub struct Summary {
     pub length: Option<Stat>,
     /// Smoothness over the successful runs.
     pub smoothness: Option<Stat>,
-    /// Time over all runs.
+    /// Time over all runs (inference included).
     pub time_s: Option<Stat>,
+    /// Planning time over all runs: the time without the inference.
+    pub planning_s: Option<Stat>,
+    /// Inference time over the runs that ran the model.
+    pub inference_s: Option<Stat>,
 }
 
 /// Summarises the runs of `planner` that `keep` selects.
@@ -309,6 +313,8 @@ pub fn summarise(runs: &[Run], planner: PlannerKind, keep: impl Fn(&Run) -> bool
         length: Stat::of(ok.iter().filter_map(|r| r.length)),
         smoothness: Stat::of(ok.iter().filter_map(|r| r.smoothness)),
         time_s: Stat::of(mine.iter().map(|r| r.time_s)),
+        planning_s: Stat::of(mine.iter().map(|r| r.time_s - r.inference_s.unwrap_or(0.0))),
+        inference_s: Stat::of(mine.iter().filter_map(|r| r.inference_s)),
     }
 }
 

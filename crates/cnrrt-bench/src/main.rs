@@ -454,13 +454,13 @@ fn quality(
     writeln!(md, "## By difficulty\n")?;
     writeln!(
         md,
-        "Excess = path length / LTA* length − 1, over successful runs (mean ± std). Time includes inference.\n"
+        "Excess = path length / LTA* length − 1, over successful runs (mean ± std). Time is the whole query; planning is the time without the inference.\n"
     )?;
     writeln!(
         md,
-        "| difficulty | planner | runs | success | length (cells) | excess over LTA* | smoothness (rad) | time (ms) |"
+        "| difficulty | planner | runs | success | length (cells) | excess over LTA* | smoothness (rad) | time (ms) | planning (ms) | inference (ms) |"
     )?;
-    writeln!(md, "|---|---|---|---|---|---|---|---|")?;
+    writeln!(md, "|---|---|---|---|---|---|---|---|---|---|")?;
     let mut json_rows = Vec::new();
     for d in DENSITIES {
         for kind in learned.iter().copied().chain([PlannerKind::LtaStar]) {
@@ -472,7 +472,7 @@ fn quality(
             );
             writeln!(
                 md,
-                "| {} | {} | {} | {:.1}% | {} | {} | {} | {} |",
+                "| {} | {} | {} | {:.1}% | {} | {} | {} | {} | {} | {} |",
                 density_name(d),
                 kind.name(),
                 s.runs,
@@ -484,11 +484,9 @@ fn quality(
                     100.0 * v.std
                 )),
                 s.smoothness.map_or("–".into(), |v| v.show(2)),
-                s.time_s.map_or("–".into(), |v| format!(
-                    "{:.1} ± {:.1}",
-                    1e3 * v.mean,
-                    1e3 * v.std
-                )),
+                fmt_stat(s.time_s, 1e3, 1),
+                fmt_stat(s.planning_s, 1e3, 2),
+                fmt_stat(s.inference_s, 1e3, 1),
             )?;
             json_rows.push(serde_json::json!({
                 "difficulty": density_name(d), "summary": s, "excess": ex,
@@ -498,9 +496,9 @@ fn quality(
     writeln!(md, "\n## By map (Convex-Neural RRT*)\n")?;
     writeln!(
         md,
-        "| map | LTA* length | success | length | excess | time (ms) | inference (ms) |"
+        "| map | LTA* length | success | length | excess | time (ms) | planning (ms) | inference (ms) |"
     )?;
-    writeln!(md, "|---|---|---|---|---|---|---|")?;
+    writeln!(md, "|---|---|---|---|---|---|---|---|")?;
     for p in &problems {
         let k = PlannerKind::ConvexNeuralRrtStar;
         let s = summarise(&runs, k, |r| r.map == p.name);
@@ -516,7 +514,7 @@ fn quality(
         );
         writeln!(
             md,
-            "| {} | {} | {:.0}% | {} | {} | {} | {} |",
+            "| {} | {} | {:.0}% | {} | {} | {} | {} | {} |",
             p.name,
             optimum(&p.name).map_or("–".into(), |v| format!("{v:.1}")),
             100.0 * s.success_rate,
@@ -524,6 +522,8 @@ fn quality(
             ex.map_or("–".into(), |v| format!("{:+.2}%", 100.0 * v.mean)),
             s.time_s
                 .map_or("–".into(), |v| format!("{:.1}", 1e3 * v.mean)),
+            s.planning_s
+                .map_or("–".into(), |v| format!("{:.2}", 1e3 * v.mean)),
             inf.map_or("–".into(), |v| format!("{:.1}", 1e3 * v.mean)),
         )?;
     }
@@ -586,28 +586,30 @@ fn paper(
     writeln!(md, "Machine: {}.  ", provenance())?;
     writeln!(
         md,
-        "Parameters: RRT*, Neural and Neural Informed RRT*: {}; Convex-Neural RRT*: {}; {}; margin 2; {seeds} seeds; LTA* once (deterministic). Time includes inference for the learned planners. Mean ± std; length and smoothness over successful runs.\n",
+        "Parameters: RRT*, Neural and Neural Informed RRT*: {}; Convex-Neural RRT*: {}; {}; margin 2; {seeds} seeds; LTA* once (deterministic). Time is the whole query; planning is time without the inference, inference the model's part (the paper's times exclude inference: compare its times with the planning column). Mean ± std; length and smoothness over successful runs.\n",
         cnrrt_bench::config_text(&PlannerKind::RrtStar.paper_config()),
         cnrrt_bench::config_text(&PlannerKind::ConvexNeuralRrtStar.paper_config()),
         cnrrt_bench::sampler_text(&protocol.guided.sampler),
     )?;
     let mut csv = String::from(
-        "scope,planner,runs,success_rate,length_mean,length_std,time_s_mean,time_s_std,smoothness_mean,smoothness_std\n",
+        "scope,planner,runs,success_rate,length_mean,length_std,time_s_mean,time_s_std,smoothness_mean,smoothness_std,planning_s_mean,planning_s_std,inference_s_mean,inference_s_std\n",
     );
     let mut add = |md: &mut String, scope: &str, keep: &dyn Fn(&Run) -> bool| -> std::fmt::Result {
         writeln!(
             md,
-            "| planner | length (cells) | time (ms) | smoothness (rad) | success |"
+            "| planner | length (cells) | time (ms) | planning (ms) | inference (ms) | smoothness (rad) | success |"
         )?;
-        writeln!(md, "|---|---|---|---|---|")?;
+        writeln!(md, "|---|---|---|---|---|---|---|")?;
         for &kind in &protocol.planners {
             let s = summarise(&runs, kind, keep);
             writeln!(
                 md,
-                "| {} | {} | {} | {} | {:.0}% |",
+                "| {} | {} | {} | {} | {} | {} | {:.0}% |",
                 kind.name(),
                 fmt_stat(s.length, 1.0, 1),
                 fmt_stat(s.time_s, 1e3, 2),
+                fmt_stat(s.planning_s, 1e3, 2),
+                fmt_stat(s.inference_s, 1e3, 2),
                 fmt_stat(s.smoothness, 1.0, 2),
                 100.0 * s.success_rate
             )?;
@@ -619,9 +621,11 @@ fn paper(
             let (lm, ls) = f(s.length);
             let (tm, ts) = f(s.time_s);
             let (sm, ss) = f(s.smoothness);
+            let (pm, ps) = f(s.planning_s);
+            let (im, is) = f(s.inference_s);
             writeln!(
                 csv,
-                "{scope},{},{},{},{lm},{ls},{tm},{ts},{sm},{ss}",
+                "{scope},{},{},{},{lm},{ls},{tm},{ts},{sm},{ss},{pm},{ps},{im},{is}",
                 kind.name(),
                 s.runs,
                 s.success_rate
@@ -860,9 +864,9 @@ fn noise(
         writeln!(md, "## {scope}\n")?;
         writeln!(
             md,
-            "| setting | length (cells) | Δ length | time (ms) | Δ time | smoothness (rad) | Δ smoothness | success | Δ success (points) |"
+            "| setting | length (cells) | Δ length | time (ms) | Δ time | planning (ms) | inference (ms) | smoothness (rad) | Δ smoothness | success | Δ success (points) |"
         )?;
-        writeln!(md, "|---|---|---|---|---|---|---|---|---|")?;
+        writeln!(md, "|---|---|---|---|---|---|---|---|---|---|---|")?;
         let sel = |i: usize| -> Vec<Run> {
             all.iter()
                 .filter(|(j, r)| *j == i && (scope == "all" || density_name(r.density) == scope))
@@ -880,11 +884,13 @@ fn noise(
             };
             writeln!(
                 md,
-                "| {name} | {} | {} | {} | {} | {} | {} | {:.1}% | {:+.1} |",
+                "| {name} | {} | {} | {} | {} | {} | {} | {} | {} | {:.1}% | {:+.1} |",
                 fmt_stat(s.length, 1.0, 1),
                 pct(s.length, clean.length),
                 fmt_stat(s.time_s, 1e3, 2),
                 pct(s.time_s, clean.time_s),
+                fmt_stat(s.planning_s, 1e3, 2),
+                fmt_stat(s.inference_s, 1e3, 1),
                 fmt_stat(s.smoothness, 1.0, 2),
                 pct(s.smoothness, clean.smoothness),
                 100.0 * s.success_rate,
