@@ -122,6 +122,9 @@ pub struct Protocol {
     pub keep_traces: bool,
     /// Shortcut the RRT* variants' paths after planning (off in the paper).
     pub shortcut: bool,
+    /// The RRT* settings: the paper's fixed ones, or the practical profile's per problem
+    /// (its sampling options are then merged into `guided`, keeping `guided`'s noise).
+    pub profile: cnrrt::Profile,
 }
 
 impl Default for Protocol {
@@ -134,6 +137,7 @@ impl Default for Protocol {
             guided: cnrrt::GuidedOptions::default(),
             keep_traces: false,
             shortcut: false,
+            profile: cnrrt::Profile::Paper,
         }
     }
 }
@@ -186,8 +190,15 @@ pub fn run(
             if kind.needs_prediction() && predictor.is_none() {
                 continue;
             }
-            let mut config = kind.paper_config();
-            config.shortcut = protocol.shortcut;
+            let mut config = protocol.profile.config(kind, &problem.query.problem);
+            config.shortcut |= protocol.shortcut;
+            let guided = match protocol.profile {
+                cnrrt::Profile::Paper => protocol.guided,
+                cnrrt::Profile::Practical => cnrrt::GuidedOptions {
+                    sampler: cnrrt::Profile::Practical.sampler_options(),
+                    ..protocol.guided
+                },
+            };
             // LTA* is deterministic: one run stands for every seed.
             let seeds = if kind == PlannerKind::LtaStar {
                 1
@@ -200,9 +211,7 @@ pub fn run(
                     source,
                 };
                 let s = match predictor {
-                    Some(p) => {
-                        cnrrt::plan_guided(kind, &problem.query, p, &protocol.guided, &config, seed)
-                    }
+                    Some(p) => cnrrt::plan_guided(kind, &problem.query, p, &guided, &config, seed),
                     None => cnrrt::plan(kind, &problem.query, None, &config, seed),
                 }
                 .map_err(failed)?;

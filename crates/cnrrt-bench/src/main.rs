@@ -93,6 +93,9 @@ enum Command {
         /// Seeds per setting and map.
         #[arg(long, default_value_t = 10)]
         seeds: u64,
+        /// paper (the paper's experiment) or practical.
+        #[arg(long, default_value = "paper")]
+        profile: cnrrt::Profile,
         /// Guidance model (default: the facade's lookup).
         #[arg(long)]
         model: Option<PathBuf>,
@@ -207,7 +210,12 @@ fn execute(cli: Cli) -> Result<(), Box<dyn std::error::Error>> {
             model,
             out,
         } => convergence(seeds, iterations, model, out),
-        Command::Noise { seeds, model, out } => noise(seeds, model, out),
+        Command::Noise {
+            seeds,
+            profile,
+            model,
+            out,
+        } => noise(seeds, profile, model, out),
         Command::Sensitivity {
             maps,
             runs,
@@ -816,6 +824,7 @@ fn convergence(
 
 fn noise(
     seeds: u64,
+    profile: cnrrt::Profile,
     model: Option<PathBuf>,
     out: PathBuf,
 ) -> Result<(), Box<dyn std::error::Error>> {
@@ -839,6 +848,7 @@ fn noise(
                 noise: *n,
                 ..cnrrt::GuidedOptions::default()
             },
+            profile,
             ..Protocol::default()
         };
         let base = all.len();
@@ -852,12 +862,17 @@ fn noise(
     writeln!(md, "# Robustness to prediction noise (paper §4.5)\n")?;
     writeln!(
         md,
-        "Regenerate: `cargo run --release -p cnrrt-bench -- noise --seeds {seeds}`.\n"
+        "Regenerate: `cargo run --release -p cnrrt-bench -- noise --seeds {seeds}{}`. Profile: {profile}.\n",
+        if profile == cnrrt::Profile::Paper {
+            String::new()
+        } else {
+            format!(" --profile {profile} --out {}", out.display())
+        }
     )?;
     writeln!(md, "Machine: {}.  ", provenance())?;
     writeln!(
         md,
-        "Convex-Neural RRT* on the 18 fixture maps, {seeds} seeds per setting and map, paper parameters. The predicted corners are shifted by N(0, σ²) per axis (rounded to cells) or deleted independently, before the hull is formed. Change = relative to the clean prediction's mean; time includes inference.\n"
+        "Convex-Neural RRT* on the 18 fixture maps, {seeds} seeds per setting and map, the {profile} profile. The predicted corners are shifted by N(0, σ²) per axis (rounded to cells) or deleted independently, before the hull is formed. Change = relative to the clean prediction's mean; time includes inference.\n"
     )?;
     let mut json = Vec::new();
     for scope in ["all", "sparse", "medium", "hard"] {
