@@ -72,8 +72,10 @@ pub fn compare(
         "{seeds} seeds per planner, the {profile} profile; model {}\n",
         predictor.name()
     );
-    println!("| planner | length (cells) | time (ms) | smoothness (rad) | success |");
-    println!("|---|---|---|---|---|");
+    println!(
+        "| planner | length (cells) | time (ms) | planning (ms) | inference (ms) | smoothness (rad) | success |"
+    );
+    println!("|---|---|---|---|---|---|---|");
     let options = profile.guided_options();
     for kind in PLANNERS {
         let mut config = profile.config(kind, &query.problem);
@@ -102,11 +104,20 @@ pub fn compare(
         } else {
             times // the first run records the tree and warms caches; the others are timed
         };
+        let timed = || solutions.iter().skip(usize::from(solutions.len() > 1));
+        let inference: Vec<f64> = timed()
+            .filter_map(|s| s.inference.map(|d| d.as_secs_f64() * 1e3))
+            .collect();
+        let planning: Vec<f64> = timed()
+            .map(|s| (s.elapsed - s.inference.unwrap_or_default()).as_secs_f64() * 1e3)
+            .collect();
         println!(
-            "| {} | {} | {} | {} | {}/{} |",
+            "| {} | {} | {} | {} | {} | {} | {}/{} |",
             kind.name(),
             show(&lengths, 1),
             show(&times, 1),
+            show(&planning, 2),
+            show(&inference, 1),
             show(&smooth, 2),
             ok.len(),
             solutions.len()
