@@ -259,7 +259,7 @@ pub struct SamplerOptions {
     /// Convex-Neural RRT*: probability of a uniform sample instead of a corner (0 in the
     /// paper; the practical profile's completeness share).
     pub uniform_share: f64,
-    /// Convex-Neural RRT*: a drawn corner is moved by a uniform offset in a disc of this
+    /// Convex-Neural RRT*: a drawn corner is moved by a whole-cell offset in a disc of this
     /// radius, in cells ([`cnrrt_core::Jitter`]; 0 in the paper).
     pub corner_jitter: f64,
 }
