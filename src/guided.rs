@@ -23,6 +23,10 @@ pub struct GuidedOptions {
     /// thresholded waypoint region (the paper's "expanded by a small radius to compensate for
     /// localization uncertainty", §3.6.1). 0 keeps only corners inside the region.
     pub corner_radius: f64,
+    /// Neural Informed RRT*: join a disconnected path region by further model runs
+    /// ([`crate::neural_connect`], part of the method as Huang et al. describe it); `None`
+    /// samples the first prediction as it is (the variant this crate had before).
+    pub neural_connect: Option<crate::NeuralConnect>,
 }
 
 impl Default for GuidedOptions {
@@ -32,6 +36,7 @@ impl Default for GuidedOptions {
             noise: Noise::None,
             sampler: SamplerOptions::default(),
             corner_radius: DEFAULT_CORNER_RADIUS,
+            neural_connect: Some(crate::NeuralConnect::default()),
         }
     }
 }
@@ -199,8 +204,40 @@ pub fn plan_guided(
     if region_of(kind).is_none() {
         return crate::plan(kind, query, None, config, seed);
     }
-    let prediction = predict(predictor, query)?;
+    let prediction = predict_for(kind, predictor, query, options)?;
     plan_with_prediction(kind, query, &prediction, options, config, seed)
+}
+
+/// The regions `kind` plans with: the model's prediction, joined by Neural Connect for Neural
+/// Informed RRT* when `options.neural_connect` asks for it ([`connect_for`]).
+pub fn predict_for(
+    kind: PlannerKind,
+    predictor: &Predictor,
+    query: &Query,
+    options: &GuidedOptions,
+) -> Result<Prediction, PlanError> {
+    connect_for(kind, predictor, query, predict(predictor, query)?, options)
+}
+
+/// `first` joined by [`crate::neural_connect`] when `kind` is Neural Informed RRT* and
+/// `options.neural_connect` is set; `first` unchanged otherwise.
+pub fn connect_for(
+    kind: PlannerKind,
+    predictor: &Predictor,
+    query: &Query,
+    first: Prediction,
+    options: &GuidedOptions,
+) -> Result<Prediction, PlanError> {
+    match (kind, &options.neural_connect) {
+        (PlannerKind::NeuralInformedRrtStar, Some(connect)) => {
+            let (s, g) = (query.problem.start, query.problem.goal);
+            Ok(
+                crate::neural_connect(predictor, &query.planning, &s, &g, first, connect)?
+                    .prediction,
+            )
+        }
+        _ => Ok(first),
+    }
 }
 
 /// The region a learned planner follows.

@@ -20,15 +20,20 @@ pub use cnrrt_lta as lta;
 pub use cnrrt_predict as predict;
 
 #[cfg(feature = "neural")]
+mod connect;
+#[cfg(feature = "neural")]
 mod guided;
 pub mod models;
 pub mod picture;
 mod planners;
 mod profile;
 #[cfg(feature = "neural")]
+pub use connect::{Connected, NeuralConnect, neural_connect};
+#[cfg(feature = "neural")]
 pub use guided::{
-    DEFAULT_CORNER_RADIUS, GuidedOptions, MaskKind, Noise, Prediction, Predictor, dilate_mask,
-    load_predictor, plan_guided, plan_with_prediction, predict as predict_regions, region_of,
+    DEFAULT_CORNER_RADIUS, GuidedOptions, MaskKind, Noise, Prediction, Predictor, connect_for,
+    dilate_mask, load_predictor, plan_guided, plan_with_prediction, predict as predict_regions,
+    predict_for, region_of,
 };
 pub use planners::{
     PlanError, PlannerKind, Query, RescueRegion, SamplerOptions, plan, plan_with_options,

@@ -201,3 +201,87 @@ fn a_learned_planner_without_a_prediction_is_a_clear_error() {
         PlanError::MissingPrediction(PlannerKind::NeuralRrtStar)
     ));
 }
+
+/// Neural Connect on every fixture: the joined region contains the first one, the model ran
+/// between 1 and 5 times (once when the first region already joins the ends), the inference
+/// times add up, and a joined region really does join start and goal: a breadth-first search
+/// over its free cells, written here independently, finds the way.
+#[test]
+fn neural_connect_only_grows_the_region_and_joins_what_it_reports_joined() {
+    use cnrrt::{MaskKind, NeuralConnect, neural_connect};
+    let options = NeuralConnect::default();
+    let mut extra_runs = 0;
+    for (name, q) in fixtures() {
+        let first = cnrrt::predict_regions(predictor(), &q).unwrap();
+        let (s, g) = (q.problem.start, q.problem.goal);
+        let c = neural_connect(predictor(), &q.planning, &s, &g, first.clone(), &options).unwrap();
+        assert!(
+            (1..=options.runs).contains(&c.runs),
+            "{name}: {} runs",
+            c.runs
+        );
+        extra_runs += c.runs - 1;
+        assert!(c.connected || c.runs == options.runs, "{name}");
+        assert!(c.prediction.elapsed >= first.elapsed);
+        let (before, after) = (
+            first.mask(MaskKind::Path, options.threshold),
+            c.prediction.mask(MaskKind::Path, options.threshold),
+        );
+        assert!(
+            before
+                .cells()
+                .all(|(r, col)| after.get(r, col) == Some(true)),
+            "{name}"
+        );
+        if c.connected {
+            let (w, h) = (q.planning.width(), q.planning.height());
+            let inside = |r: usize, col: usize| {
+                after.get(r, col) == Some(true) && q.planning.get(r, col) == Some(false)
+            };
+            let close = |r: usize, col: usize, p: &Point| {
+                (col as f64 - p.x).hypot(r as f64 - p.y) <= options.reach
+            };
+            let mut seen = vec![false; w * h];
+            let mut queue: Vec<(usize, usize)> = (0..h)
+                .flat_map(|r| (0..w).map(move |col| (r, col)))
+                .filter(|&(r, col)| inside(r, col) && close(r, col, &s))
+                .collect();
+            for &(r, col) in &queue {
+                seen[r * w + col] = true;
+            }
+            let mut joined = false;
+            while let Some((r, col)) = queue.pop() {
+                joined |= close(r, col, &g);
+                for (dr, dc) in [
+                    (-1i64, -1i64),
+                    (-1, 0),
+                    (-1, 1),
+                    (0, -1),
+                    (0, 1),
+                    (1, -1),
+                    (1, 0),
+                    (1, 1),
+                ] {
+                    let (rr, cc) = (r as i64 + dr, col as i64 + dc);
+                    if rr < 0 || cc < 0 || rr >= h as i64 || cc >= w as i64 {
+                        continue;
+                    }
+                    let (rr, cc) = (rr as usize, cc as usize);
+                    if inside(rr, cc) && !seen[rr * w + cc] {
+                        seen[rr * w + cc] = true;
+                        queue.push((rr, cc));
+                    }
+                }
+            }
+            assert!(
+                joined,
+                "{name}: reported joined but the search finds no way"
+            );
+        }
+    }
+    // The shipped model leaves some fixture regions disconnected, so the extra runs happen.
+    assert!(
+        extra_runs > 0,
+        "Neural Connect never ran the model again: the test shows nothing"
+    );
+}

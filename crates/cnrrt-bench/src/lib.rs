@@ -125,6 +125,8 @@ pub struct Protocol {
     /// The RRT* settings: the paper's fixed ones, or the practical profile's per problem
     /// (its sampling options are then merged into `guided`, keeping `guided`'s noise).
     pub profile: cnrrt::Profile,
+    /// Also run Neural Informed RRT* without Neural Connect (variant `no Neural Connect`).
+    pub both_neural_connect: bool,
 }
 
 impl Default for Protocol {
@@ -138,6 +140,7 @@ impl Default for Protocol {
             keep_traces: false,
             shortcut: false,
             profile: cnrrt::Profile::Paper,
+            both_neural_connect: false,
         }
     }
 }
@@ -152,6 +155,10 @@ pub struct Run {
     /// The planner (serialised by its name, docs/conventions.md "The command-line contract").
     #[serde(serialize_with = "planner_name")]
     pub planner: PlannerKind,
+    /// A variant of the planner (empty for the planner as configured; `no Neural Connect` for
+    /// Neural Informed RRT* sampling its first prediction, with [`Protocol::both_neural_connect`]).
+    #[serde(skip_serializing_if = "String::is_empty")]
+    pub variant: String,
     /// The seed.
     pub seed: u64,
     /// Whether a path was found.
@@ -205,40 +212,59 @@ pub fn run(
             } else {
                 protocol.seeds
             };
-            for seed in 0..seeds {
-                let failed = |source| BenchError::Plan {
-                    problem: problem.name.clone(),
-                    source,
+            let mut variants = vec![(String::new(), guided)];
+            if protocol.both_neural_connect
+                && kind == PlannerKind::NeuralInformedRrtStar
+                && guided.neural_connect.is_some()
+            {
+                let without = cnrrt::GuidedOptions {
+                    neural_connect: None,
+                    ..guided
                 };
-                let s = match predictor {
-                    Some(p) => cnrrt::plan_guided(kind, &problem.query, p, &guided, &config, seed),
-                    None => cnrrt::plan(kind, &problem.query, None, &config, seed),
+                variants.push((NO_NEURAL_CONNECT.to_string(), without));
+            }
+            for (variant, guided) in variants {
+                for seed in 0..seeds {
+                    let failed = |source| BenchError::Plan {
+                        problem: problem.name.clone(),
+                        source,
+                    };
+                    let s = match predictor {
+                        Some(p) => {
+                            cnrrt::plan_guided(kind, &problem.query, p, &guided, &config, seed)
+                        }
+                        None => cnrrt::plan(kind, &problem.query, None, &config, seed),
+                    }
+                    .map_err(failed)?;
+                    let finite = |v: f64| v.is_finite().then_some(v);
+                    runs.push(Run {
+                        map: problem.name.clone(),
+                        density: problem.density,
+                        planner: kind,
+                        variant: variant.clone(),
+                        seed,
+                        success: s.is_success(),
+                        length: finite(s.length),
+                        smoothness: finite(s.smoothness),
+                        time_s: s.elapsed.as_secs_f64(),
+                        inference_s: s.inference.map(|d| d.as_secs_f64()),
+                        iterations: s.iterations,
+                        cost_trace: if protocol.keep_traces {
+                            s.cost_trace
+                        } else {
+                            Vec::new()
+                        },
+                    });
+                    progress(runs.len());
                 }
-                .map_err(failed)?;
-                let finite = |v: f64| v.is_finite().then_some(v);
-                runs.push(Run {
-                    map: problem.name.clone(),
-                    density: problem.density,
-                    planner: kind,
-                    seed,
-                    success: s.is_success(),
-                    length: finite(s.length),
-                    smoothness: finite(s.smoothness),
-                    time_s: s.elapsed.as_secs_f64(),
-                    inference_s: s.inference.map(|d| d.as_secs_f64()),
-                    iterations: s.iterations,
-                    cost_trace: if protocol.keep_traces {
-                        s.cost_trace
-                    } else {
-                        Vec::new()
-                    },
-                });
-                progress(runs.len());
             }
         }
     }
     Ok(runs)
 }
+
+/// The [`Run::variant`] of Neural Informed RRT* without Neural Connect.
+pub const NO_NEURAL_CONNECT: &str = "no Neural Connect";
 
 /// Mean and sample standard deviation.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
@@ -306,13 +332,28 @@ pub struct Summary {
 
 /// Summarises the runs of `planner` that `keep` selects.
 pub fn summarise(runs: &[Run], planner: PlannerKind, keep: impl Fn(&Run) -> bool) -> Summary {
+    summarise_variant(runs, planner, "", keep)
+}
+
+/// [`summarise`] for the runs of one [`Run::variant`] of `planner` (`""`: the planner as
+/// configured).
+pub fn summarise_variant(
+    runs: &[Run],
+    planner: PlannerKind,
+    variant: &str,
+    keep: impl Fn(&Run) -> bool,
+) -> Summary {
     let mine: Vec<&Run> = runs
         .iter()
-        .filter(|r| r.planner == planner && keep(r))
+        .filter(|r| r.planner == planner && r.variant == variant && keep(r))
         .collect();
     let ok: Vec<&&Run> = mine.iter().filter(|r| r.success).collect();
     Summary {
-        planner: planner.name().to_string(),
+        planner: if variant.is_empty() {
+            planner.name().to_string()
+        } else {
+            format!("{} ({variant})", planner.name())
+        },
         runs: mine.len(),
         success_rate: if mine.is_empty() {
             0.0
@@ -442,4 +483,21 @@ pub fn sampler_text(s: &cnrrt::SamplerOptions) -> String {
         );
     }
     t
+}
+
+/// [`sampler_text`] plus Neural Informed RRT*'s Neural Connect, written from the values.
+///
+/// ```
+/// let text = cnrrt_bench::guided_text(&cnrrt::GuidedOptions::default());
+/// assert!(text.ends_with("Neural Informed RRT* with Neural Connect (up to 5 model runs)"));
+/// ```
+pub fn guided_text(g: &cnrrt::GuidedOptions) -> String {
+    let connect = match g.neural_connect {
+        Some(c) => format!(
+            "Neural Informed RRT* with Neural Connect (up to {} model runs)",
+            c.runs
+        ),
+        None => "Neural Informed RRT* without Neural Connect".to_string(),
+    };
+    format!("{}; {connect}", sampler_text(&g.sampler))
 }

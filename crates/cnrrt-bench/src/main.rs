@@ -457,7 +457,7 @@ fn quality(
             shortcut,
             ..PlannerKind::ConvexNeuralRrtStar.paper_config()
         }),
-        cnrrt_bench::sampler_text(&sampler),
+        cnrrt_bench::guided_text(&protocol.guided),
     )?;
     writeln!(md, "## By difficulty\n")?;
     writeln!(
@@ -573,9 +573,20 @@ fn paper(
     let predictor = cnrrt::load_predictor(model.as_deref())?;
     let protocol = Protocol {
         seeds,
+        both_neural_connect: true,
         ..Protocol::default()
     };
-    let total = problems.len() * (4 * seeds as usize + 1);
+    let total = problems.len() * (5 * seeds as usize + 1);
+    // Table rows: every planner, and Neural Informed RRT* without Neural Connect after it.
+    let rows: Vec<(PlannerKind, &str)> = protocol
+        .planners
+        .iter()
+        .flat_map(|&k| {
+            let extra = (k == PlannerKind::NeuralInformedRrtStar)
+                .then_some((k, cnrrt_bench::NO_NEURAL_CONNECT));
+            std::iter::once((k, "")).chain(extra)
+        })
+        .collect();
     let bar = progress_bar(total);
     let runs = run(&problems, &protocol, Some(&predictor), |d| {
         bar.set_position(d as u64)
@@ -597,7 +608,7 @@ fn paper(
         "Parameters: RRT*, Neural and Neural Informed RRT*: {}; Convex-Neural RRT*: {}; {}; margin 2; {seeds} seeds; LTA* once (deterministic). Time is the whole query; planning is time without the inference, inference the model's part (the paper's times exclude inference: compare its times with the planning column). Mean ± std; length and smoothness over successful runs.\n",
         cnrrt_bench::config_text(&PlannerKind::RrtStar.paper_config()),
         cnrrt_bench::config_text(&PlannerKind::ConvexNeuralRrtStar.paper_config()),
-        cnrrt_bench::sampler_text(&protocol.guided.sampler),
+        cnrrt_bench::guided_text(&protocol.guided),
     )?;
     let mut csv = String::from(
         "scope,planner,runs,success_rate,length_mean,length_std,time_s_mean,time_s_std,smoothness_mean,smoothness_std,planning_s_mean,planning_s_std,inference_s_mean,inference_s_std\n",
@@ -608,12 +619,12 @@ fn paper(
             "| planner | length (cells) | time (ms) | planning (ms) | inference (ms) | smoothness (rad) | success |"
         )?;
         writeln!(md, "|---|---|---|---|---|---|---|")?;
-        for &kind in &protocol.planners {
-            let s = summarise(&runs, kind, keep);
+        for &(kind, variant) in &rows {
+            let s = cnrrt_bench::summarise_variant(&runs, kind, variant, keep);
             writeln!(
                 md,
                 "| {} | {} | {} | {} | {} | {} | {:.0}% |",
-                kind.name(),
+                s.planner,
                 fmt_stat(s.length, 1.0, 1),
                 fmt_stat(s.time_s, 1e3, 2),
                 fmt_stat(s.planning_s, 1e3, 2),
@@ -634,9 +645,7 @@ fn paper(
             writeln!(
                 csv,
                 "{scope},{},{},{},{lm},{ls},{tm},{ts},{sm},{ss},{pm},{ps},{im},{is}",
-                kind.name(),
-                s.runs,
-                s.success_rate
+                s.planner, s.runs, s.success_rate
             )?;
         }
         writeln!(md)

@@ -392,18 +392,28 @@ pub fn run_reliability(
                 label_prediction(&p.query, &exact)
             }
         };
+        // Neural Connect's joined regions (Neural Informed RRT* only), made once per problem.
+        let mut connected: Option<cnrrt::Prediction> = None;
         for v in variants {
             let (config, guided) = v.options(&p.query);
+            let regions = match (v.kind, source) {
+                (cnrrt::PlannerKind::NeuralInformedRrtStar, MaskSource::Model)
+                    if guided.neural_connect.is_some() =>
+                {
+                    if connected.is_none() {
+                        let first = prediction.clone();
+                        let joined =
+                            cnrrt::connect_for(v.kind, predictor, &p.query, first, &guided)
+                                .map_err(failed)?;
+                        connected = Some(joined);
+                    }
+                    connected.as_ref().expect("made above")
+                }
+                _ => &prediction,
+            };
             for seed in 0..seeds {
                 let s = if v.kind.needs_prediction() {
-                    cnrrt::plan_with_prediction(
-                        v.kind,
-                        &p.query,
-                        &prediction,
-                        &guided,
-                        &config,
-                        seed,
-                    )
+                    cnrrt::plan_with_prediction(v.kind, &p.query, regions, &guided, &config, seed)
                 } else {
                     cnrrt::plan_with_options(v.kind, &p.query, None, &guided.sampler, &config, seed)
                 }

@@ -365,7 +365,7 @@ pub fn reliability(args: ReliabilityArgs) -> Result<(), Failure> {
         settings_text(&settings),
         crate::config_text(&PlannerKind::RrtStar.paper_config()),
         crate::config_text(&PlannerKind::ConvexNeuralRrtStar.paper_config()),
-        crate::sampler_text(&Profile::Paper.sampler_options()),
+        crate::guided_text(&Profile::Paper.guided_options()),
     )?;
     writeln!(
         md,

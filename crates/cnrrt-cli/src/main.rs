@@ -258,11 +258,11 @@ fn plan_query(
     #[cfg(feature = "neural")]
     {
         let predictor = cnrrt::load_predictor(model)?;
-        let prediction = cnrrt::predict_regions(&predictor, query)?;
         let options = cnrrt::GuidedOptions {
             sampler,
             ..Default::default()
         };
+        let prediction = cnrrt::predict_for(planner, &predictor, query, &options)?;
         let s = cnrrt::plan_with_prediction(planner, query, &prediction, &options, config, seed)?;
         let region = cnrrt::region_of(planner).map(|k| prediction.mask(k, options.threshold));
         Ok((s, region))
