@@ -706,19 +706,17 @@ fn convergence(
         let d = DENSITIES.iter().position(|&d| d == p.density).unwrap_or(0);
         runs_per[d] += seeds as usize;
         let prediction = cnrrt::predict_regions(&predictor, &p.query)?;
+        let guided = cnrrt::GuidedOptions::default();
         for (k, &kind) in planners.iter().enumerate() {
             let mut config = kind.paper_config();
             config.max_iterations = iterations;
             config.early_stop = None;
+            // Neural Informed RRT* plans with the region Neural Connect joins.
+            let regions =
+                cnrrt::connect_for(kind, &predictor, &p.query, prediction.clone(), &guided)?;
             for seed in 0..seeds {
-                let s = cnrrt::plan_with_prediction(
-                    kind,
-                    &p.query,
-                    &prediction,
-                    &cnrrt::GuidedOptions::default(),
-                    &config,
-                    seed,
-                )?;
+                let s =
+                    cnrrt::plan_with_prediction(kind, &p.query, &regions, &guided, &config, seed)?;
                 for (i, slot) in curves[d][k].iter_mut().enumerate() {
                     let c = s
                         .cost_trace
