@@ -220,6 +220,7 @@ struct Row {
     worst: Option<f64>,
     smoothness: Option<f64>,
     time_ms: Option<f64>,
+    planning_ms: Option<f64>,
     inference_ms: Option<f64>,
 }
 
@@ -239,6 +240,11 @@ fn row(runs: &[&ReliabilityRun]) -> Row {
         ratio: mean(ratios),
         smoothness: mean(ok.iter().filter_map(|r| r.smoothness).collect()),
         time_ms: median(runs.iter().map(|r| 1e3 * r.time_s).collect()),
+        planning_ms: median(
+            runs.iter()
+                .map(|r| 1e3 * (r.time_s - r.inference_s.unwrap_or(0.0)))
+                .collect(),
+        ),
         inference_ms: median(
             runs.iter()
                 .filter_map(|r| r.inference_s)
@@ -255,7 +261,7 @@ fn show(v: Option<f64>, digits: usize) -> String {
 fn table_row(md: &mut String, label: &str, r: &Row) -> std::fmt::Result {
     writeln!(
         md,
-        "| {label} | {} | {:.1}% | {} | {} | {} | {} | {} | {} |",
+        "| {label} | {} | {:.1}% | {} | {} | {} | {} | {} | {} | {} |",
         r.runs,
         100.0 * r.success,
         r.invalid,
@@ -263,11 +269,12 @@ fn table_row(md: &mut String, label: &str, r: &Row) -> std::fmt::Result {
         show(r.worst, 3),
         show(r.smoothness, 2),
         show(r.time_ms, 2),
+        show(r.planning_ms, 2),
         show(r.inference_ms, 1),
     )
 }
 
-const HEADER: &str = "| variant | runs | success | invalid paths | length / LTA* (mean) | worst | smoothness (rad) | time (ms, median) | inference (ms, median) |\n|---|---|---|---|---|---|---|---|---|";
+const HEADER: &str = "| variant | runs | success | invalid paths | length / LTA* (mean) | worst | smoothness (rad) | time (ms, median) | planning (ms, median) | inference (ms, median) |\n|---|---|---|---|---|---|---|---|---|---|";
 
 /// Runs the experiment and writes the tables.
 pub fn reliability(args: ReliabilityArgs) -> Result<(), Failure> {
@@ -380,7 +387,7 @@ pub fn reliability(args: ReliabilityArgs) -> Result<(), Failure> {
     writeln!(md, "## Convex-Neural RRT* per set\n")?;
     writeln!(
         md,
-        "| set | profile | success | length / LTA* | time (ms, median) | LTA* time (ms, median) |\n|---|---|---|---|---|---|"
+        "| set | profile | success | length / LTA* | time (ms, median) | planning (ms, median) | LTA* time (ms, median) |\n|---|---|---|---|---|---|---|"
     )?;
     for set in &sets {
         let lta: Vec<&ReliabilityRun> = optimum.iter().filter(|r| &r.set == set).collect();
@@ -397,10 +404,11 @@ pub fn reliability(args: ReliabilityArgs) -> Result<(), Failure> {
             let r = row(&mine);
             writeln!(
                 md,
-                "| {set} | {profile} | {:.1}% | {} | {} | {} |",
+                "| {set} | {profile} | {:.1}% | {} | {} | {} | {} |",
                 100.0 * r.success,
                 show(r.ratio, 4),
                 show(r.time_ms, 2),
+                show(r.planning_ms, 2),
                 show(lta_time, 2)
             )?;
         }
