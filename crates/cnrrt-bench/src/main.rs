@@ -1120,9 +1120,9 @@ fn scaling(
     )?;
     writeln!(
         md,
-        "| size | planner | success | length (cells) | length / LTA* | time (ms) | inference (ms) |"
+        "| size | planner | success | length (cells) | length / LTA* | time (ms) | planning (ms) | inference (ms) |"
     )?;
-    writeln!(md, "|---|---|---|---|---|---|---|")?;
+    writeln!(md, "|---|---|---|---|---|---|---|---|")?;
     let mut time_series: Vec<Vec<(f64, f64)>> = vec![Vec::new(); planners.len()];
     for size in sizes {
         let name = format!("Berlin_0_{size}.map");
@@ -1182,14 +1182,19 @@ fn scaling(
                 runs.iter()
                     .filter_map(|(_, s)| s.inference.map(|d| d.as_secs_f64())),
             );
+            let planning = Stat::of(
+                runs.iter()
+                    .map(|(_, s)| (s.elapsed - s.inference.unwrap_or_default()).as_secs_f64()),
+            );
             writeln!(
                 md,
-                "| {size} | {} | {:.0}% | {} | {} | {} | {} |",
+                "| {size} | {} | {:.0}% | {} | {} | {} | {} | {} |",
                 kind.name(),
                 100.0 * ok.len() as f64 / runs.len().max(1) as f64,
                 fmt_stat(length, 1.0, 1),
                 fmt_stat(ratio, 1.0, 3),
                 fmt_stat(time, 1e3, 1),
+                fmt_stat(planning, 1e3, 2),
                 fmt_stat(inference, 1e3, 1)
             )?;
             if let Some(t) = time {
