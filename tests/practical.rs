@@ -173,25 +173,20 @@ fn the_practical_profile_crosses_thin_walls_with_the_label_as_mask() {
         let optimum = lta_length(&q);
         for seed in 0..4 {
             runs += 1;
-            let paper = plan_with_options(
-                kind,
-                &q,
-                Some(&mask),
-                &Profile::Paper.sampler_options(),
-                &Profile::Paper.config(kind, &q.problem),
-                seed,
-            )
-            .unwrap();
-            paper_ok += paper.is_success() as usize;
-            let s = plan_with_options(
-                kind,
-                &q,
-                Some(&mask),
-                &Profile::Practical.sampler_options(),
-                &Profile::Practical.config(kind, &q.problem),
-                seed,
-            )
-            .unwrap();
+            let under = |profile: Profile| {
+                let config = profile.config(kind, &q.problem);
+                plan_with_options(
+                    kind,
+                    &q,
+                    Some(&mask),
+                    &profile.sampler_options(),
+                    &config,
+                    seed,
+                )
+                .unwrap()
+            };
+            paper_ok += under(Profile::Paper).is_success() as usize;
+            let s = under(Profile::Practical);
             assert!(s.is_success(), "seed {seed}");
             assert!(reference::is_valid_path_brute_force(&q.planning, &s.path));
             assert!(s.length <= 1.03 * optimum, "{} vs {optimum}", s.length);

@@ -323,21 +323,13 @@ fn plan_prints_the_spec_json_and_is_reproducible() {
     assert_eq!(s["iterations"], 50);
     // No profile named: the practical one, valid, reproducible, and within 5 % of the LTA*
     // optimum (the paper profile's RRT* is typically 20–30 % above it).
-    let practical = || {
-        let out = cnrrt(&[
-            "plan",
-            "--map",
-            &map,
-            "--start",
-            "82,26",
-            "--goal",
-            "206,116",
-            "--planner",
-            "rrt-star",
-            "--seed",
-            "3",
-            "--json",
-        ]);
+    // The same query with other flags, as JSON.
+    let json = |extra: &[&str]| {
+        let mut args = vec![
+            "plan", "--map", &map, "--start", "82,26", "--goal", "206,116", "--json",
+        ];
+        args.extend_from_slice(extra);
+        let out = cnrrt(&args);
         assert!(
             out.status.success(),
             "{}",
@@ -345,6 +337,7 @@ fn plan_prints_the_spec_json_and_is_reproducible() {
         );
         serde_json::from_slice::<serde_json::Value>(&out.stdout).unwrap()
     };
+    let practical = || json(&["--planner", "rrt-star", "--seed", "3"]);
     let p = practical();
     assert_eq!(p["profile"], "practical");
     assert_eq!(p["success"], true);
@@ -352,19 +345,7 @@ fn plan_prints_the_spec_json_and_is_reproducible() {
     assert!(cnrrt_grid::reference::is_valid_path_brute_force(
         &planning, &p_path
     ));
-    let lta = cnrrt(&[
-        "plan",
-        "--map",
-        &map,
-        "--start",
-        "82,26",
-        "--goal",
-        "206,116",
-        "--planner",
-        "lta-star",
-        "--json",
-    ]);
-    let lta: serde_json::Value = serde_json::from_slice(&lta.stdout).unwrap();
+    let lta = json(&["--planner", "lta-star"]);
     assert!(p["length"].as_f64().unwrap() <= 1.05 * lta["length"].as_f64().unwrap());
     assert_eq!(practical()["path"], p["path"]);
 }
