@@ -5,7 +5,7 @@ use crate::grid::Mask;
 use crate::planners::plan_inner;
 use crate::{PlanError, PlannerKind, Query, SamplerOptions};
 pub use cnrrt_predict::noise::Noise;
-pub use cnrrt_predict::{MaskKind, Prediction, Predictor};
+pub use cnrrt_predict::{FramePolicy, MaskKind, Prediction, Predictor};
 use std::path::Path;
 
 /// How a prediction becomes guidance.

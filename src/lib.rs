@@ -31,9 +31,9 @@ mod profile;
 pub use connect::{Connected, NeuralConnect, neural_connect};
 #[cfg(feature = "neural")]
 pub use guided::{
-    DEFAULT_CORNER_RADIUS, GuidedOptions, MaskKind, Noise, Prediction, Predictor, connect_for,
-    dilate_mask, load_predictor, plan_guided, plan_with_prediction, predict as predict_regions,
-    predict_for, region_of,
+    DEFAULT_CORNER_RADIUS, FramePolicy, GuidedOptions, MaskKind, Noise, Prediction, Predictor,
+    connect_for, dilate_mask, load_predictor, plan_guided, plan_with_prediction,
+    predict as predict_regions, predict_for, region_of,
 };
 pub use planners::{
     PlanError, PlannerKind, Query, RescueRegion, SamplerOptions, plan, plan_with_options,

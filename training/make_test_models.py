@@ -35,8 +35,11 @@ def conv_model(name, in_shape, cin, cout, out_shape, extra=None):
 
 def main():
     OUT.mkdir(parents=True, exist_ok=True)
-    # A valid model with symbolic batch and size: the predictor fixes the input at 1x3x224x224.
+    # A valid model with symbolic batch and size: the predictor runs it at 1x3x224x224 and,
+    # for larger maps, at other frame sizes.
     conv_model("symbolic_input", ["N", 3, "H", "W"], 3, 2, ["N", 2, "H", "W"])
+    # A valid model fixed at 224: the predictor squashes larger maps into it.
+    conv_model("fixed_size", [1, 3, 224, 224], 3, 2, [1, 2, 224, 224])
     conv_model("one_input_channel", [1, 1, 224, 224], 1, 2, [1, 2, 224, 224])
     conv_model("three_output_channels", [1, 3, 224, 224], 3, 3, [1, 3, 224, 224])
     conv_model("wrong_input_size", [1, 3, 128, 128], 3, 2, [1, 2, 128, 128])

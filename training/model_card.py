@@ -1,7 +1,8 @@
-"""Renders docs/model.md from fixtures/models/guidance.json (written by train.py) and, when
+"""Renders docs/model.md from fixtures/models/guidance.json (written by train.py), the tables of
+docs/results/guidance.md (written by `cargo run --release -p cnrrt-bench -- guidance`) and, when
 present, the criterion medians of `cargo bench -p cnrrt-predict --bench predict`.
 
-    .venv/bin/python training/model_card.py        # or plain python3: only the stdlib is used
+    python3 training/model_card.py        # only the standard library is used
 """
 
 import json
@@ -17,46 +18,91 @@ def median_ms(name):
     return json.loads(f.read_text())["median"]["point_estimate"] / 1e6
 
 
+def section(md: str, heading_start: str) -> str:
+    """The text of the section of `md` whose heading starts with `heading_start` (up to the
+    next heading), or the text before the first `## ` heading when `heading_start` is empty."""
+    lines = md.splitlines()
+    if not heading_start:
+        body = []
+        for line in lines[1:]:
+            if line.startswith("## "):
+                break
+            body.append(line)
+        return "\n".join(body).strip()
+    out, inside = [], False
+    for line in lines:
+        if line.startswith("## "):
+            if inside:
+                break
+            inside = line[3:].startswith(heading_start)
+            continue
+        if inside:
+            out.append(line)
+    return "\n".join(out).strip()
+
+
 def main():
     card = json.loads((ROOT / "fixtures/models/guidance.json").read_text())
     d, t, test = card["dataset"], card["training"], card["test"]
+    op = card.get("operating_point", {})
     size_mb = (ROOT / "fixtures/models" / card["model"]).stat().st_size / 1e6
     infer = median_ms("predict_224")
     load = median_ms("predictor_load/load_and_optimise")
+    guidance_md = ROOT / "docs/results/guidance.md"
+    guidance = guidance_md.read_text() if guidance_md.exists() else ""
     hist = "\n".join(
         f"| {h['epoch']} | {h['train_loss']:.4f} | {h['waypoint_iou']:.3f} | {h['path_iou']:.3f} | "
         f"{h['waypoint_recall']:.3f} | {h['seconds']:.0f} |"
         for h in card["history"]
     )
+    parts = t.get("parts") or [{"command": card["command"], "first_epoch": 1, "last_epoch": t["epochs"], "seconds": t["seconds"]}]
+    parts_text = "\n".join(
+        f"  {i + 1}. epochs {p['first_epoch']}–{p['last_epoch']}, {p['seconds'] / 60:.1f} min: `{p['command']}`"
+        for i, p in enumerate(parts)
+    )
+    families = ", ".join(d.get("families") or []) or "none"
     speed = (
-        f"- Inference on one 224×224 map, one core (tract 0.23, criterion median): "
-        f"**{infer:.1f} ms**; loading and optimising the model: {load:.0f} ms.\n"
+        f"- Inference on one 224×224 map, one core (tract 0.23, criterion median of "
+        f"`cargo bench -p cnrrt-predict --bench predict`): **{infer:.2f} ms**; loading, optimising "
+        f"and the warm-up run: {load:.1f} ms.\n"
         if infer is not None and load is not None
         else "- Inference speed: run `cargo bench -p cnrrt-predict --bench predict`, then this script.\n"
     )
     text = f"""# Model card: `fixtures/models/{card['model']}`
 
 Regenerate this card: `python3 training/model_card.py` (reads `fixtures/models/guidance.json`,
-which the training command writes, and the criterion results of
+which the training command writes, `docs/results/guidance.md`, which
+`cargo run --release -p cnrrt-bench -- guidance --models …` writes, and the criterion results of
 `cargo bench -p cnrrt-predict --bench predict`).
 
 ## What it is
 - {card['architecture']}; {card['parameters']:,} parameters; {size_mb:.1f} MB.
 - Input: {card['input']} — the encoding of `cnrrt_dataset::encode_input`, built on the
-  *planning* grid (inflated by the margin).
-- Output: `1×2×224×224` probabilities (a sigmoid is part of the graph). Channel 0: waypoint
+  *planning* grid (inflated by the margin). Height and width are free in the file: the network
+  is fully convolutional, so the predictor can run it on frames other than 224 × 224
+  (`cnrrt_predict::FramePolicy`, below).
+- Output: `1×2×H×W` probabilities (a sigmoid is part of the graph). Channel 0: waypoint
   regions, for Convex-Neural RRT*; channel 1: path regions, for Neural RRT* and Neural Informed
   RRT*. The planners threshold at 0.5. One network with two channels rather than the paper's two
   models: one inference serves all three planners and one training run fits the machine
   (docs/decisions.md).
+- Operating point: the waypoint logits are shifted by **{op.get('waypoint_logit_offset', 0):+.3f}**
+  inside the exported graph, chosen on the validation split so that threshold 0.5 covers
+  {100 * op.get('recall_target', 0):.0f} % of its LTA* waypoints (`train.py --recall-target`);
+  the path channel is not shifted.
 - Trained from scratch. The paper's encoder is a frozen ImageNet ResNet50; pretrained weights
-  cannot be downloaded here, and a ResNet50 would not meet the 30 ms CPU budget in tract.
+  cannot be downloaded here, and a ResNet50 would not meet the CPU budget in tract.
 
 ## Data
-- `cnrrt dataset --out target/dataset --maps {d['maps']} --pairs 10` (first seed {d['first_seed']}):
-  {d['maps']} procedurally generated 224×224 maps (sparse, medium, hard in turn; convex and
-  concave obstacles), up to 10 valid, reachable start–goal pairs each, {d['samples']} samples,
+- `cnrrt dataset` with families {families} (docs/dataset.md has the command; first seed
+  {d['first_seed']}): {d['maps']} maps of 224×224 — the generator's sparse, medium and hard
+  polygon maps, and the families thin walls, mazes (1–3-cell walls), curved obstacles, rooms
+  joined by doors, and 224 × 224 crops of the Berlin street map at native scale in 8
+  orientations — up to 10 valid, reachable start–goal pairs each, {d['samples']} samples,
   generated in {d['generation_seconds']:.0f} s on 2 cores.
+- Cities: Berlin is trained on; Boston and Paris are held out (they are the city-crop
+  evaluation family, `fixtures/families/city-crop`). The evaluation families use seeds 1–20,
+  the dataset seeds {d['first_seed']} upwards.
 - Labels from the exact LTA* path: waypoint mask = discs of radius 6 around the intermediate
   waypoints; path mask = the path's supercover widened by 3 cells (docs/dataset.md).
 - Splits by map (map i: validation when i % 10 = 8, test when i % 10 = 9):
@@ -64,26 +110,45 @@ which the training command writes, and the criterion results of
   The 18 benchmark maps (seeds 101–306) are not in any split.
 
 ## Training
-- Command: `.venv/bin/python {card['command']}` after
-  `python3 -m venv .venv && .venv/bin/pip install -r training/requirements.txt`.
-- Adam, learning rate {t['lr']} (the paper's), batch {t['batch']}, {t['epochs']} epochs, seed
+- Installed with `python3 -m venv .venv && .venv/bin/pip install -r training/requirements.txt`
+  (pinned versions; `training/requirements.lock` has the full list).
+- One command trains, calibrates, exports and writes the record this card reads; this model was
+  trained in {len(parts)} part(s), each resuming the checkpoint the previous one wrote:
+{parts_text}
+- To continue training: `.venv/bin/python training/train.py --data target/dataset --out
+  fixtures/models --resume fixtures/models/checkpoint.pt --epochs N` (N = the total epochs
+  wanted). The committed `fixtures/models/checkpoint.pt` holds the weights, Adam's state, the
+  random state and the history, so the continued run is the run a longer schedule would have
+  made; `--max-minutes M` ends a part after the first epoch past M minutes.
+- Adam, learning rate {t['lr']} (the paper's), batch {t['batch']}, {t['epochs']} epochs in all, seed
   {t['seed']}, the 8 square symmetries as augmentation; loss = BCE with positive weights
   {', '.join(f'{w:.1f}' for w in t['pos_weight'])} (√(negatives/positives) per channel) + soft Dice.
 - float32 on {t['threads']} CPU threads ({'bfloat16 autocast' if t['bf16_autocast'] else 'no bfloat16: it is 7× slower on this CPU'}):
-  {t['seconds'] / 60:.1f} minutes. Versions: {', '.join(f'{k} {v}' for k, v in card['versions'].items())}.
+  {t['seconds'] / 60:.1f} minutes of training in all. Versions: {', '.join(f'{k} {v}' for k, v in card['versions'].items())}.
 
-| epoch | train loss | val IoU waypoint | val IoU path | val waypoint recall | seconds |
+| epoch | train loss | val IoU waypoint | val IoU path | val waypoint recall (offset 0) | seconds |
 |---|---|---|---|---|---|
 {hist}
 
 ## Test split ({test['samples']} samples, {test['waypoints']} LTA* waypoints)
+- Recall of LTA* waypoints (share whose cell the thresholded waypoint mask covers), at the
+  shipped operating point: **{test['waypoint_recall']:.3f}** (without the offset:
+  {card.get('test_uncalibrated', test)['waypoint_recall']:.3f}).
 - IoU of the waypoint mask: **{test['waypoint_iou']:.3f}**; of the path mask: **{test['path_iou']:.3f}**.
-- Recall of LTA* waypoints (share whose cell the thresholded waypoint mask covers):
-  **{test['waypoint_recall']:.3f}**.
-- Parity: onnxruntime and PyTorch agree within 1e-4 at export; the Rust test
-  `cnrrt-predict/tests/predict.rs` runs tract on `fixtures/models/parity/input.npy` and checks
-  `output.npy` within 1e-4, and checks that the Python input equals the Rust encoding of the same
-  regenerated sample.
+- Parity: onnxruntime and PyTorch agree within 1e-4 at export; the Rust tests in
+  `cnrrt-predict/tests/predict.rs` run tract on `fixtures/models/parity/input.npy` (224 × 224)
+  and `wide_input.npy` (256 × 288) and check onnxruntime's outputs within 1e-4, and check that
+  the Python input equals the Rust encoding of the same regenerated sample.
+
+## Candidate architectures
+From `docs/results/guidance.md` (the command is there). Each candidate was trained on this
+dataset for the same 2 epochs (`scripts/train_candidates.sh`), calibrated the same way; the
+shipped model is the chosen candidate trained on (the last rows of its history above).
+
+{section(guidance, '') if guidance else '(run the guidance benchmark)'}
+
+## Maps larger than 224
+{section(guidance, 'Maps larger than 224') if guidance else '(run the guidance benchmark)'}
 
 ## Departures from the paper's training
 The paper (§3.6) trains its predictor on 4 000 maps × 10 pairs with a frozen ImageNet ResNet50
@@ -91,26 +156,27 @@ encoder; nothing pretrained can be downloaded here and training must fit two CPU
 
 | | the paper | this model |
 |---|---|---|
-| data | 4 000 maps, 40 000 samples | {d['maps']} maps, {d['samples']} samples ({d['train_samples']} for training) |
+| data | 4 000 maps, 40 000 samples | {d['maps']} maps, {d['samples']} samples ({d['train_samples']} for training), polygon maps and five other families |
 | epochs | 100 | {t['epochs']} |
 | batch | 128 | {t['batch']} |
 | optimiser | Adam, learning rate 10⁻³ | {t['optimizer']}, learning rate {t['lr']} |
 | loss | cross-entropy with class-balancing weights | BCE with positive weights {', '.join(f'{w:.1f}' for w in t['pos_weight'])} (√(negatives/positives) per channel) + soft Dice |
-| encoder | ResNet50 pretrained on ImageNet, frozen; only the decoder trained | a small U-Net trained from scratch (base 12 channels, {card['parameters']:,} parameters) |
+| encoder | ResNet50 pretrained on ImageNet, frozen; only the decoder trained | a small U-Net trained from scratch ({card['architecture']}, {card['parameters']:,} parameters) |
 | models | one U-Net per mask (224×224×1 output) | one U-Net with two output channels (waypoint and path regions) |
-| threshold | not stated | 0.5 (the cnrrt choice, docs/decisions.md) |
+| threshold | not stated | 0.5, with the waypoint channel's operating point calibrated on the validation split |
 
 ## Speed
-{speed}
+{speed}- In the harness (docs/results/guidance.md): the first row of the candidate table.
+
 ## Known limits
-- Trained on the generator's 224×224 maps with margin 2: obstacles of other shapes (real
-  floor plans, cities) are out of distribution; the planners still check every edge exactly, so
-  a poor prediction costs time or length, never validity.
-- Larger maps are downscaled to 224 (a passage narrower than the scale factor may vanish in
-  the model's view); smaller ones are padded with obstacles.
+- The planners check every edge exactly, so a poor prediction costs time or length, never
+  validity.
+- At native resolution the network's view is its receptive field, not the whole map: on a
+  1024 × 1024 map start and goal can be farther apart than the network sees (the frame-policy
+  table measures what this costs).
 - IoU is modest by design of the labels: the waypoint discs are small and an LTA* path often has
   near-equal alternatives; recall matters more for Convex-Neural RRT*, whose hull must cover the
-  optimal path (docs/results/neural-quality.md has the planning figures).
+  optimal path.
 """
     (ROOT / "docs/model.md").write_text(text)
     print("wrote docs/model.md")

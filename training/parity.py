@@ -4,6 +4,9 @@
 
 input.npy   uint8 (3, 224, 224): the encoding of the first test sample, built in Python
 output.npy  float32 (2, 224, 224): onnxruntime's probabilities for it
+wide_input.npy, wide_output.npy
+            the same input padded with obstacles to 3 x 256 x 288 and onnxruntime's output:
+            the Rust predictor runs frames of other sizes than 224 (FramePolicy::Native)
 sample.json the sample's map (density, generator seed, margin) and start/goal, so the Rust
             test regenerates the map, encodes it and checks the encoding matches input.npy
 """
@@ -33,6 +36,14 @@ def write_parity(model: Path, data: Dataset, out: Path, reference=None):
     entry = data.index["map_list"][m]
     np.save(out / "input.npy", x[0].astype(np.uint8))
     np.save(out / "output.npy", got[0])
+    # A frame of another size: obstacles beyond the map (channel 1 = occupied), as the Rust
+    # frame pads. Height 256, width 288, so a swapped axis would show.
+    wide = np.zeros((1, 3, 256, 288), dtype=np.float32)
+    wide[:, 1] = 1.0
+    wide[:, :, :224, :224] = x
+    wide_got = ort.InferenceSession(str(model)).run(None, {"input": wide})[0].astype(np.float32)
+    np.save(out / "wide_input.npy", wide[0].astype(np.uint8))
+    np.save(out / "wide_output.npy", wide_got[0])
     sample = {
         "density": entry["density"],
         "seed": entry["seed"],

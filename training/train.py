@@ -3,12 +3,19 @@
     .venv/bin/python training/train.py --data target/dataset --out fixtures/models
 
 One command: reads the dataset `cnrrt dataset` wrote, trains with Adam (lr 1e-3, the paper's),
-prints progress and validation metrics every epoch, evaluates the test split, and writes
-  <out>/guidance.onnx         the network with a sigmoid: (1, 3, 224, 224) -> (1, 2, 224, 224)
+prints progress and validation metrics every epoch, calibrates the operating point on the
+validation split, evaluates the test split, and writes
+  <out>/guidance.onnx         the network with a sigmoid: (1, 3, H, W) -> (1, 2, H, W), H and W
+                              dynamic (multiples of 16 x the stem stride; trained at 224)
   <out>/guidance.json         metrics, sample counts, timings, the command and the versions
+  <out>/checkpoint.pt         weights, optimiser and random state after the last epoch
   <out>/parity/input.npy      one test input (uint8, 3 x 224 x 224)
   <out>/parity/output.npy     PyTorch's and onnxruntime's probabilities for it (float32)
 The Rust parity test runs the ONNX file on the parity input and compares with output.npy.
+
+Resuming: `--resume <out>/checkpoint.pt --epochs N` continues the same run (same architecture,
+data order and history) up to N epochs in all, so a longer schedule runs in several parts.
+`--max-minutes M` stops after the first epoch that ends past M minutes, checkpoint written.
 """
 
 import argparse
@@ -24,7 +31,7 @@ import torch.nn.functional as F
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from cnrrt_train.data import Dataset  # noqa: E402
-from cnrrt_train.model import Exported, UNet  # noqa: E402
+from cnrrt_train.model import ARCHITECTURES, Exported, UNet  # noqa: E402
 from parity import write_parity  # noqa: E402
 
 CHANNELS = ("waypoint", "path")
@@ -47,9 +54,11 @@ def balanced_loss(logits, target, pos_weight):
 
 
 @torch.no_grad()
-def evaluate(net, data, idx, batch=32):
+def evaluate(net, data, idx, batch=32, offset=None):
     """IoU of each mask (over the split's pixels) and recall of LTA* waypoints: the share of
-    true waypoints whose cell the thresholded waypoint mask covers."""
+    true waypoints whose cell the thresholded waypoint mask covers. `offset` (per channel) is
+    added to the logits, as the exported model does."""
+    offset = torch.zeros(2) if offset is None else offset
     net.eval()
     inter = np.zeros(2)
     union = np.zeros(2)
@@ -57,7 +66,8 @@ def evaluate(net, data, idx, batch=32):
     for s in range(0, len(idx), batch):
         chunk = idx[s : s + batch]
         x, y = data.batch(chunk)
-        pred = (torch.sigmoid(net(x.contiguous(memory_format=torch.channels_last))) >= 0.5).numpy()
+        logits = net(x.contiguous(memory_format=torch.channels_last)) + offset.view(1, -1, 1, 1)
+        pred = (logits >= 0).numpy()
         y = y.numpy() >= 0.5
         inter += (pred & y).sum(axis=(0, 2, 3))
         union += (pred | y).sum(axis=(0, 2, 3))
@@ -76,14 +86,39 @@ def evaluate(net, data, idx, batch=32):
     }
 
 
-def export(net, out: Path, data: Dataset, test_idx):
+@torch.no_grad()
+def calibrate(net, data, idx, recall_target, batch=32):
+    """The waypoint channel's logit offset at which `recall_target` of the split's LTA*
+    waypoints are covered at threshold 0.5: minus the (1 - target) quantile of the logits at
+    the waypoint cells. The path channel keeps offset 0 (it has no recall target)."""
+    net.eval()
+    at_waypoints = []
+    for s in range(0, len(idx), batch):
+        chunk = idx[s : s + batch]
+        x, _ = data.batch(chunk)
+        logits = net(x.contiguous(memory_format=torch.channels_last))[:, 0].numpy()
+        for j, i in enumerate(chunk):
+            for cx, cy in data.waypoints[i]:
+                at_waypoints.append(logits[j, cy, cx])
+    net.train()
+    if not at_waypoints:
+        return torch.zeros(2)
+    # The waypoint with logit q is covered when q + offset >= 0.
+    q = float(np.quantile(np.array(at_waypoints), 1.0 - recall_target))
+    return torch.tensor([-q, 0.0])
+
+
+def export(net, out: Path, data: Dataset, offset):
     out.mkdir(parents=True, exist_ok=True)
-    model = Exported(net).eval().float()
+    model = Exported(net, offset).eval().float()
     x = torch.zeros(1, 3, data.height, data.width)
     path = out / "guidance.onnx"
+    # Height and width are dynamic: the network is fully convolutional, and the Rust predictor
+    # may run it at another resolution than 224 (docs/decisions.md, "Maps of any size").
     torch.onnx.export(
         model, x, str(path), opset_version=17, dynamo=False,
         input_names=["input"], output_names=["masks"],
+        dynamic_axes={"input": {2: "height", 3: "width"}, "masks": {2: "height", 3: "width"}},
     )
     # The parity pair (training/parity.py): one test input and onnxruntime's output for it,
     # checked here against PyTorch.
@@ -107,6 +142,14 @@ def main():
     ap.add_argument("--epochs", type=int, default=10)
     ap.add_argument("--batch", type=int, default=16)
     ap.add_argument("--base", type=int, default=16, help="channels of the first level")
+    ap.add_argument("--arch", choices=ARCHITECTURES, default="unet", help="convolution blocks")
+    ap.add_argument("--stem-stride", type=int, default=2, help="downsampling of the first convolution")
+    # 0 by default: on the tuning collection, calibrating to a higher recall made the paper
+    # profile's Convex-Neural RRT* fail more (docs/decisions.md, "The second guidance model").
+    ap.add_argument("--recall-target", type=float, default=0.0,
+                    help="shift the waypoint logits so this share of the validation split's LTA* waypoints is covered at 0.5 (0: no shift)")
+    ap.add_argument("--resume", type=Path, default=None, help="checkpoint.pt to continue from")
+    ap.add_argument("--max-minutes", type=float, default=0, help="stop after the epoch that ends past this (0: no limit)")
     ap.add_argument("--lr", type=float, default=1e-3)
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--limit", type=int, default=0, help="train on at most this many samples (0: all)")
@@ -133,15 +176,34 @@ def main():
         flush=True,
     )
 
-    net = UNet(args.base).to(memory_format=torch.channels_last)
-    params = sum(p.numel() for p in net.parameters())
-    print(f"U-Net base {args.base}: {params} parameters", flush=True)
+    history, first_epoch, previous_seconds, parts = [], 1, 0.0, []
+    resumed = None
+    if args.resume:
+        resumed = torch.load(args.resume, weights_only=False)
+        # The architecture is the checkpoint's: a resumed run continues the same network.
+        args.arch, args.base, args.stem_stride = resumed["arch"], resumed["base"], resumed["stem_stride"]
+    net = UNet(args.base, arch=args.arch, stem_stride=args.stem_stride).to(memory_format=torch.channels_last)
     opt = torch.optim.Adam(net.parameters(), lr=args.lr)
+    if resumed is not None:
+        net.load_state_dict(resumed["net"])
+        opt.load_state_dict(resumed["optimizer"])
+        rng.bit_generator.state = resumed["rng"]
+        torch.set_rng_state(resumed["torch_rng"])
+        history, first_epoch = resumed["history"], resumed["epoch"] + 1
+        previous_seconds = resumed["seconds"]
+        parts = resumed.get("parts") or [
+            {"command": "(not recorded by this checkpoint)", "first_epoch": 1,
+             "last_epoch": resumed["epoch"], "seconds": resumed["seconds"]}
+        ]
+        print(f"resumed {args.resume} after epoch {resumed['epoch']}", flush=True)
+    params = sum(p.numel() for p in net.parameters())
+    print(f"{net.describe()}: {params} parameters", flush=True)
     steps_per_epoch = (len(train_idx) + args.batch - 1) // args.batch
     started = time.time()
-    history = []
     step = 0
-    for epoch in range(1, args.epochs + 1):
+    args.out.mkdir(parents=True, exist_ok=True)
+    this_part = {"command": " ".join(["training/train.py"] + sys.argv[1:]), "first_epoch": first_epoch}
+    for epoch in range(first_epoch, args.epochs + 1):
         order = rng.permutation(train_idx)
         t0, running = time.time(), 0.0
         for b in range(steps_per_epoch):
@@ -155,7 +217,7 @@ def main():
             opt.step()
             running += loss.item()
             step += 1
-            if (b + 1) % 50 == 0 or b + 1 == steps_per_epoch:
+            if (b + 1) % 100 == 0 or b + 1 == steps_per_epoch:
                 rate = (time.time() - t0) / (b + 1)
                 print(
                     f"  epoch {epoch} step {b + 1}/{steps_per_epoch} loss {running / (b + 1):.4f} "
@@ -173,22 +235,43 @@ def main():
             f"path {val['path_iou']:.3f}  waypoint recall {val['waypoint_recall']:.3f}  ({val['seconds']:.0f} s)",
             flush=True,
         )
+        checkpoint = {
+            "arch": args.arch, "base": args.base, "stem_stride": args.stem_stride,
+            "net": net.state_dict(), "optimizer": opt.state_dict(),
+            "rng": rng.bit_generator.state, "torch_rng": torch.get_rng_state(),
+            "epoch": epoch, "history": history,
+            "seconds": previous_seconds + time.time() - started,
+            "parts": parts + [{**this_part, "last_epoch": epoch, "seconds": time.time() - started}],
+        }
+        torch.save(checkpoint, args.out / "checkpoint.pt")
         if args.steps and step >= args.steps:
             break
-    train_seconds = time.time() - started
-    test = evaluate(net, data, test_idx)
+        if args.max_minutes and time.time() - started > 60 * args.max_minutes:
+            print(f"stopping after epoch {epoch}: past {args.max_minutes} minutes", flush=True)
+            break
+    train_seconds = previous_seconds + time.time() - started
+    offset = torch.zeros(2)
+    if args.recall_target:
+        offset = calibrate(net, data, val_idx, args.recall_target)
+    calibrated_val = evaluate(net, data, val_idx, offset=offset)
+    test = evaluate(net, data, test_idx, offset=offset)
+    uncalibrated_test = evaluate(net, data, test_idx)
     print(
+        f"operating point: waypoint logit offset {offset[0]:+.3f} (validation recall {calibrated_val['waypoint_recall']:.3f}); "
         f"test: IoU waypoint {test['waypoint_iou']:.3f} path {test['path_iou']:.3f} "
-        f"waypoint recall {test['waypoint_recall']:.3f}",
+        f"waypoint recall {test['waypoint_recall']:.3f} (uncalibrated {uncalibrated_test['waypoint_recall']:.3f})",
         flush=True,
     )
-    path, ort_diff = export(net, args.out, data, test_idx)
+    path, ort_diff = export(net, args.out, data, offset)
     card = {
         "model": path.name,
-        "architecture": f"U-Net, stride-2 stem, 5 levels, base {args.base} channels, ConvTranspose upsampling",
+        "architecture": net.describe(),
+        "arch": args.arch,
+        "base": args.base,
+        "stem_stride": args.stem_stride,
         "parameters": params,
         "outputs": {"0": "waypoint regions (Convex-Neural RRT*)", "1": "path regions (Neural RRT*, Neural Informed RRT*)"},
-        "input": "1x3x224x224 float32: free, occupied, start/goal discs of radius 3",
+        "input": "1x3xHxW float32 (trained at 224x224): free, occupied, start/goal discs of radius 3",
         "dataset": {
             "path": str(args.data),
             "maps": data.index["maps"],
@@ -197,6 +280,7 @@ def main():
             "val_samples": int(len(val_idx)),
             "test_samples": int(len(test_idx)),
             "first_seed": data.index["first_seed"],
+            "families": data.index.get("families", []),
             "generation_seconds": data.index["generation_seconds"],
         },
         "training": {
@@ -209,9 +293,21 @@ def main():
             "threads": torch.get_num_threads(),
             "seconds": train_seconds,
             "pos_weight": pos_weight.tolist(),
+            "resumed_from": str(args.resume) if args.resume else None,
+            # A resumed call that trains no further epoch (an export at another operating
+            # point) adds no part.
+            "parts": parts + ([{**this_part, "last_epoch": len(history), "seconds": time.time() - started}]
+                              if len(history) >= first_epoch else []),
+        },
+        "operating_point": {
+            "recall_target": args.recall_target,
+            "waypoint_logit_offset": float(offset[0]),
+            "path_logit_offset": float(offset[1]),
+            "validation": calibrated_val,
         },
         "history": history,
         "test": test,
+        "test_uncalibrated": uncalibrated_test,
         "onnxruntime_max_abs_diff": ort_diff,
         "command": " ".join(["training/train.py"] + sys.argv[1:]),
         "versions": {"python": platform.python_version(), "torch": torch.__version__, "numpy": np.__version__},

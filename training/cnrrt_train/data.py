@@ -30,7 +30,10 @@ class Dataset:
             axis=1,
         )
         cells = np.load(root / "waypoint_cells.npy")  # (waypoints, 3): sample, x, y
-        self.waypoints = [cells[cells[:, 0] == i, 1:] for i in range(len(self.samples))]
+        # Rows are grouped by sample in the file; a stable sort keeps that true for any file.
+        cells = cells[np.argsort(cells[:, 0], kind="stable")]
+        bounds = np.searchsorted(cells[:, 0], np.arange(len(self.samples) + 1))
+        self.waypoints = [cells[bounds[i] : bounds[i + 1], 1:] for i in range(len(self.samples))]
         split_of_map = {m: name for name, ms in self.index["splits"].items() for m in ms}
         self.split = np.array([split_of_map[int(s[0])] for s in self.samples])
         yy, xx = np.mgrid[0:h, 0:w]

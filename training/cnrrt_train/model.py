@@ -5,11 +5,16 @@ Channel 0 is the waypoint-region mask (Convex-Neural RRT*), channel 1 the path-r
 inference per query, one training run, and the two tasks share what they must learn (where
 the shortest path goes).
 
-Sized for tract on one CPU core (issue: <= 30 ms per 224x224 map): a stride-2 stem so the
-encoder starts at 112x112, four downsamplings to a 7x7 bottleneck (receptive field larger
-than the map, so the network can see start, goal and the obstacles between them), one 3x3
-convolution per decoder level, and ConvTranspose upsampling (tract runs bilinear Resize
-slowly). Batch norm folds into the convolutions at export.
+Sized for tract on one CPU core: a strided stem so the encoder starts below the map's
+resolution, four downsamplings to the bottleneck (at 224x224 with a stride-2 stem, 7x7: a
+receptive field larger than the map, so the network sees start, goal and the obstacles between
+them), one convolution per decoder level, and ConvTranspose upsampling (tract runs bilinear
+Resize slowly). Batch norm folds into the convolutions at export. The network is fully
+convolutional: it runs on any side that is a multiple of 16 x stem stride.
+
+Architectures (`ARCHITECTURES`, chosen with `train.py --arch`; measured in docs/model.md):
+  unet      3x3 convolutions throughout (the first shipped model, base 12)
+  unet-sep  depthwise-separable convolutions (3x3 depthwise, then 1x1) after the stem
 """
 
 import torch
@@ -24,26 +29,64 @@ def conv_bn(cin: int, cout: int, stride: int = 1) -> nn.Sequential:
     )
 
 
-class UNet(nn.Module):
-    """Input (N, 3, 224, 224) in the dataset's encoding; output (N, 2, 224, 224) logits."""
+def separable_bn(cin: int, cout: int) -> nn.Sequential:
+    """3x3 depthwise then 1x1 pointwise: about 9/cout + 1/9 of a full 3x3's multiply-adds."""
+    return nn.Sequential(
+        nn.Conv2d(cin, cin, 3, padding=1, groups=cin, bias=False),
+        nn.BatchNorm2d(cin),
+        nn.ReLU(inplace=True),
+        nn.Conv2d(cin, cout, 1, bias=False),
+        nn.BatchNorm2d(cout),
+        nn.ReLU(inplace=True),
+    )
 
-    def __init__(self, base: int = 16, outputs: int = 2):
+
+ARCHITECTURES = ("unet", "unet-sep")
+
+
+class UNet(nn.Module):
+    """Input (N, 3, H, W) in the dataset's encoding; output (N, 2, H, W) logits."""
+
+    def __init__(
+        self, base: int = 16, outputs: int = 2, arch: str = "unet", stem_stride: int = 2,
+        levels: int | None = None,
+    ):
         super().__init__()
-        c = [base, base * 2, base * 4, base * 8, base * 16]
-        self.stem = conv_bn(3, c[0], stride=2)  # 112
+        if arch not in ARCHITECTURES:
+            raise ValueError(f"unknown architecture {arch!r}; expected one of {ARCHITECTURES}")
+        if stem_stride not in (2, 4):
+            raise ValueError(f"stem stride {stem_stride}: expected 2 or 4")
+        block = conv_bn if arch == "unet" else separable_bn
+        # Levels so that a 224 map reaches a 7x7 bottleneck: 5 after a stride-2 stem, 4 after
+        # a stride-4 one.
+        levels = levels or (5 if stem_stride == 2 else 4)
+        self.arch, self.base, self.stem_stride, self.levels = arch, base, stem_stride, levels
+        c = [base * 2**i for i in range(levels)]
+        if stem_stride == 2:
+            self.stem = conv_bn(3, c[0], stride=2)
+        else:
+            # A 4x4 patch per output cell, every map cell seen (a 3x3 kernel at stride 4 would
+            # skip cells, and with them one-cell walls).
+            self.stem = nn.Sequential(
+                nn.Conv2d(3, c[0], 4, stride=4, bias=False), nn.BatchNorm2d(c[0]), nn.ReLU(inplace=True)
+            )
         self.enc = nn.ModuleList(
-            [nn.Sequential(conv_bn(c[0], c[0]), conv_bn(c[0], c[0]))]
-            + [
-                nn.Sequential(conv_bn(c[i - 1], c[i]), conv_bn(c[i], c[i]))
-                for i in range(1, 5)
-            ]
-        )  # 112, 56, 28, 14, 7
+            [nn.Sequential(block(c[0], c[0]), block(c[0], c[0]))]
+            + [nn.Sequential(block(c[i - 1], c[i]), block(c[i], c[i])) for i in range(1, levels)]
+        )
         self.pool = nn.MaxPool2d(2)
         self.up = nn.ModuleList(
-            [nn.ConvTranspose2d(c[i + 1], c[i], 2, stride=2) for i in range(4)]
+            [nn.ConvTranspose2d(c[i + 1], c[i], 2, stride=2) for i in range(levels - 1)]
         )
-        self.dec = nn.ModuleList([conv_bn(2 * c[i], c[i]) for i in range(4)])
-        self.head = nn.ConvTranspose2d(c[0], outputs, 2, stride=2)  # 224
+        self.dec = nn.ModuleList([block(2 * c[i], c[i]) for i in range(levels - 1)])
+        self.head = nn.ConvTranspose2d(c[0], outputs, stem_stride, stride=stem_stride)
+
+    def describe(self) -> str:
+        kind = "3x3 convolutions" if self.arch == "unet" else "depthwise-separable convolutions"
+        return (
+            f"U-Net ({self.arch}), {kind}, stride-{self.stem_stride} stem, {self.levels} levels, "
+            f"base {self.base} channels, ConvTranspose upsampling"
+        )
 
     def forward(self, x: torch.Tensor) -> torch.Tensor:
         x = self.stem(x)
@@ -54,18 +97,24 @@ class UNet(nn.Module):
             x = block(x)
             skips.append(x)
         x = skips.pop()
-        for i in reversed(range(4)):
+        for i in reversed(range(self.levels - 1)):
             x = self.up[i](x)
             x = self.dec[i](torch.cat([x, skips[i]], dim=1))
         return self.head(x)
 
 
 class Exported(nn.Module):
-    """What ships: probabilities, not logits, so every consumer thresholds at 0.5."""
+    """What ships: probabilities, not logits, so every consumer thresholds at 0.5.
 
-    def __init__(self, net: nn.Module):
+    `offset` (one per channel) is added to the logits before the sigmoid: the operating point
+    calibrated on the validation split (train.py), so that the planners' fixed 0.5 threshold
+    meets the waypoint-recall target.
+    """
+
+    def __init__(self, net: nn.Module, offset: torch.Tensor | None = None):
         super().__init__()
         self.net = net
+        self.register_buffer("offset", torch.zeros(2) if offset is None else offset.float())
 
     def forward(self, x: torch.Tensor) -> torch.Tensor:
-        return torch.sigmoid(self.net(x))
+        return torch.sigmoid(self.net(x) + self.offset.view(1, -1, 1, 1))

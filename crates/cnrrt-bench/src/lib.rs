@@ -413,6 +413,7 @@ pub fn progress_bar(total: usize) -> indicatif::ProgressBar {
     bar
 }
 
+pub mod guidance;
 pub mod plot;
 pub mod reliability;
 pub mod reliability_report;

@@ -142,6 +142,16 @@ enum Command {
     /// Moving AI street maps, against LTA* (practical.md and practical.json; with --ablate
     /// also practical-ablation.md).
     Reliability(cnrrt_bench::reliability_report::ReliabilityArgs),
+    /// Guidance models compared: speed, waypoint recall, Convex-Neural RRT* with each and with
+    /// the label, and the frame policies on the street maps (guidance.md and guidance.json).
+    Guidance(cnrrt_bench::guidance::GuidanceArgs),
+    /// Loads a model and times its first two inferences in this fresh process (JSON on
+    /// stdout; run by `guidance`).
+    FirstInference {
+        /// The ONNX model.
+        #[arg(long)]
+        model: PathBuf,
+    },
     /// The seeded stress sweep (stress.md): every planner on generated problems across
     /// densities, margins and sizes, each result checked against the invariants of
     /// `cnrrt_bench::stress`; exits non-zero when any is broken.
@@ -230,6 +240,12 @@ fn execute(cli: Cli) -> Result<(), Box<dyn std::error::Error>> {
             out,
         } => scaling(data, queries, seeds, model, out),
         Command::Reliability(args) => cnrrt_bench::reliability_report::reliability(args),
+        Command::Guidance(args) => cnrrt_bench::guidance::guidance(args),
+        Command::FirstInference { model } => {
+            let figures = cnrrt_bench::guidance::first_inference(&model)?;
+            println!("{}", serde_json::to_string(&figures)?);
+            Ok(())
+        }
         Command::Stress {
             problems,
             first_seed,

@@ -342,6 +342,76 @@ pub fn label_prediction(query: &Query, lta: &cnrrt::lta::LtaSolution) -> cnrrt::
         .expect("masks of the grid's size")
 }
 
+/// How well one problem's regions cover its LTA* waypoints.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct Coverage {
+    /// The set.
+    pub set: String,
+    /// The problem.
+    pub problem: String,
+    /// Intermediate LTA* waypoints inside the thresholded waypoint region.
+    pub covered: usize,
+    /// Intermediate LTA* waypoints.
+    pub waypoints: usize,
+}
+
+/// `(covered, all)`: how many intermediate vertices of `path` lie in the waypoint region of
+/// `prediction` thresholded at `threshold` (the dataset's waypoint recall, docs/dataset.md;
+/// a vertex is a corner cell's centre, so its cell is `(round(y), round(x))`).
+///
+/// ```
+/// use cnrrt::{Prediction, core::Point};
+/// use cnrrt_bench::reliability::waypoint_coverage;
+/// let p = Prediction::from_probabilities(3, 1, vec![0.0, 0.9, 0.2], vec![0.0; 3]).unwrap();
+/// let path = [Point::new(0.0, 0.0), Point::new(1.0, 0.0), Point::new(2.0, 0.0), Point::new(0.0, 0.0)];
+/// assert_eq!(waypoint_coverage(&p, &path, 0.5), (1, 2));
+/// ```
+pub fn waypoint_coverage(
+    prediction: &cnrrt::Prediction,
+    path: &[Point],
+    threshold: f32,
+) -> (usize, usize) {
+    let probabilities = prediction.probabilities(cnrrt::MaskKind::Waypoint);
+    let inner = if path.len() > 2 {
+        &path[1..path.len() - 1]
+    } else {
+        &[][..]
+    };
+    let covered = inner
+        .iter()
+        .filter(|p| {
+            let (col, row) = (p.x.round(), p.y.round());
+            col >= 0.0
+                && row >= 0.0
+                && (col as usize) < prediction.width()
+                && (row as usize) < prediction.height()
+                && probabilities[row as usize * prediction.width() + col as usize] >= threshold
+        })
+        .count();
+    (covered, inner.len())
+}
+
+/// The waypoint recall over the problems `keep` selects: covered over all waypoints (`None`
+/// when they have none).
+pub fn recall_of(coverage: &[Coverage], keep: impl Fn(&Coverage) -> bool) -> Option<f64> {
+    let (covered, all) = coverage
+        .iter()
+        .filter(|c| keep(c))
+        .fold((0, 0), |(a, b), c| (a + c.covered, b + c.waypoints));
+    (all > 0).then(|| covered as f64 / all as f64)
+}
+
+/// What [`run_reliability`] measured.
+#[derive(Clone, Debug, Default)]
+pub struct ReliabilityResult {
+    /// Every variant's runs.
+    pub runs: Vec<ReliabilityRun>,
+    /// LTA*'s run per problem.
+    pub optimum: Vec<ReliabilityRun>,
+    /// Per problem, the coverage of the LTA* waypoints by the regions the planners used.
+    pub coverage: Vec<Coverage>,
+}
+
 /// Runs every variant on every problem with seeds `0..seeds`, one at a time. The regions
 /// are predicted once per problem (or made from the label) and serve every seed and
 /// variant, the prediction's measured time added to each run; LTA* runs three times per
@@ -353,11 +423,12 @@ pub fn run_reliability(
     predictor: &cnrrt::Predictor,
     source: MaskSource,
     mut progress: impl FnMut(usize),
-) -> Result<(Vec<ReliabilityRun>, Vec<ReliabilityRun>), BenchError> {
+) -> Result<ReliabilityResult, BenchError> {
     use cnrrt::PlannerKind;
     use cnrrt::grid::reference::is_valid_path_brute_force;
     let mut runs = Vec::new();
     let mut optimum_runs = Vec::new();
+    let mut coverage = Vec::new();
     let mut done = 0;
     for p in problems {
         let failed = |source| BenchError::Plan {
@@ -392,6 +463,17 @@ pub fn run_reliability(
                 label_prediction(&p.query, &exact)
             }
         };
+        let (covered, waypoints) = waypoint_coverage(
+            &prediction,
+            &lta[1].path,
+            cnrrt::GuidedOptions::default().threshold,
+        );
+        coverage.push(Coverage {
+            set: p.set.clone(),
+            problem: p.name.clone(),
+            covered,
+            waypoints,
+        });
         // Neural Connect's joined regions (Neural Informed RRT* only), made once per problem.
         let mut connected: Option<cnrrt::Prediction> = None;
         for v in variants {
@@ -436,7 +518,11 @@ pub fn run_reliability(
             }
         }
     }
-    Ok((runs, optimum_runs))
+    Ok(ReliabilityResult {
+        runs,
+        optimum: optimum_runs,
+        coverage,
+    })
 }
 
 /// The median of `values` (`None` when empty).

@@ -312,7 +312,11 @@ pub fn reliability(args: ReliabilityArgs) -> Result<(), Failure> {
         }
     }
     let bar = progress_bar(problems.len() * variants.len() * args.seeds as usize);
-    let (runs, optimum) = run_reliability(
+    let crate::reliability::ReliabilityResult {
+        runs,
+        optimum,
+        coverage,
+    } = run_reliability(
         &problems,
         &variants,
         args.seeds,
@@ -387,11 +391,12 @@ pub fn reliability(args: ReliabilityArgs) -> Result<(), Failure> {
     writeln!(md, "## Convex-Neural RRT* per set\n")?;
     writeln!(
         md,
-        "| set | profile | success | length / LTA* | time (ms, median) | planning (ms, median) | LTA* time (ms, median) |\n|---|---|---|---|---|---|---|"
+        "| set | profile | success | length / LTA* | time (ms, median) | planning (ms, median) | LTA* time (ms, median) | waypoint recall |\n|---|---|---|---|---|---|---|---|"
     )?;
     for set in &sets {
         let lta: Vec<&ReliabilityRun> = optimum.iter().filter(|r| &r.set == set).collect();
         let lta_time = median(lta.iter().map(|r| 1e3 * r.time_s).collect());
+        let recall = crate::reliability::recall_of(&coverage, |c| &c.set == set);
         for &profile in &args.profiles {
             let label = format!("{} ({profile})", PlannerKind::ConvexNeuralRrtStar);
             let mine: Vec<&ReliabilityRun> = runs
@@ -404,12 +409,13 @@ pub fn reliability(args: ReliabilityArgs) -> Result<(), Failure> {
             let r = row(&mine);
             writeln!(
                 md,
-                "| {set} | {profile} | {:.1}% | {} | {} | {} | {} |",
+                "| {set} | {profile} | {:.1}% | {} | {} | {} | {} | {} |",
                 100.0 * r.success,
                 show(r.ratio, 4),
                 show(r.time_ms, 2),
                 show(r.planning_ms, 2),
-                show(lta_time, 2)
+                show(lta_time, 2),
+                show(recall, 3),
             )?;
         }
     }
@@ -489,6 +495,7 @@ pub fn reliability(args: ReliabilityArgs) -> Result<(), Failure> {
         "command": command,
         "runs": runs,
         "lta_star": optimum,
+        "coverage": coverage,
     });
     std::fs::write(
         args.out.join(format!("{stem}.json")),

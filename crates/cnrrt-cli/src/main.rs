@@ -130,6 +130,10 @@ enum Command {
         /// docs/decisions.md ($CNRRT_MODEL, then fixtures/models/guidance.onnx).
         #[arg(long)]
         model: Option<PathBuf>,
+        /// How the model sees a map larger than 224 cells a side: squash (default: downscaled
+        /// to 224), native (the map's own resolution, up to 1024 a side) or native:N (up to N).
+        #[arg(long)]
+        frame: Option<String>,
         /// practical (default: budgets that follow the map, the completeness share, path
         /// smoothing; docs/decisions.md) or paper (the paper's algorithm and numbers exactly).
         #[arg(long, default_value = "practical")]
@@ -231,6 +235,8 @@ impl<E: std::fmt::Display> From<E> for Failure {
 struct Guidance<'a> {
     mask: Option<PathBuf>,
     model: Option<&'a Path>,
+    /// The frame policy's name (`--frame`), parsed where the model is loaded.
+    frame: Option<String>,
     sampler: SamplerOptions,
 }
 
@@ -246,10 +252,13 @@ fn plan_query(
     let Guidance {
         mask,
         model,
+        frame,
         sampler,
     } = guidance;
-    // Bad probabilities are reported before any file is read or model run.
+    // Bad probabilities and frame policies are reported before any file is read or model run.
     sampler.validate()?;
+    #[cfg(feature = "neural")]
+    let frame = frame.map(|f| f.parse::<cnrrt::FramePolicy>()).transpose()?;
     let mask = mask.map(Mask::load).transpose()?;
     if mask.is_some() || !planner.needs_prediction() {
         let s = plan_with_options(planner, query, mask.as_ref(), &sampler, config, seed)?;
@@ -257,7 +266,10 @@ fn plan_query(
     }
     #[cfg(feature = "neural")]
     {
-        let predictor = cnrrt::load_predictor(model)?;
+        let mut predictor = cnrrt::load_predictor(model)?;
+        if let Some(frame) = frame {
+            predictor = predictor.with_frame_policy(frame);
+        }
         let options = cnrrt::GuidedOptions {
             sampler,
             ..Default::default()
@@ -269,7 +281,7 @@ fn plan_query(
     }
     #[cfg(not(feature = "neural"))]
     {
-        let _ = model;
+        let _ = (model, frame);
         Err(cnrrt::PlanError::Unavailable(planner).into())
     }
 }
@@ -471,6 +483,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
             seed,
             mask,
             model,
+            frame,
             profile,
             iterations,
             step,
@@ -509,6 +522,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
             let guidance = Guidance {
                 mask,
                 model: model.as_deref(),
+                frame,
                 sampler,
             };
             let (s, mask) = plan_query(planner, &query, guidance, &config, seed)?;

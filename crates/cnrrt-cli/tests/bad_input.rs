@@ -329,6 +329,11 @@ fn bad_parameters_are_one_line_naming_the_parameter() {
             &["--rescue-region", "sideways"],
             &["sideways", "expected uniform or path-region"],
         ),
+        (
+            &["--frame", "tiles"],
+            &["tiles", "expected squash, native or native:N"],
+        ),
+        (&["--frame", "native:100"], &["native:100", "N >= 224"]),
     ];
     for (extra, needles) in cases {
         for planner in ["rrt-star", "convex-neural-rrt-star", "lta-star"] {

@@ -1,19 +1,92 @@
-//! Fitting a map of any size to the model's fixed square input, and the prediction back.
+//! Fitting a map of any size to the model's input frame, and the prediction back.
 use crate::MODEL_SIDE;
 use cnrrt_core::Point;
 use cnrrt_grid::OccupancyGrid;
 
-/// How a `width × height` map sits in the model's `224 × 224` frame.
+/// Frame sides other than 224 are multiples of this: the networks `training/train.py` makes
+/// downsample by 32 in all (a stride-2 stem and four poolings, or a stride-4 stem and three).
+pub const FRAME_STEP: usize = 32;
+
+/// How a map larger than 224 cells a side is fitted to the network (docs/decisions.md, "Maps
+/// of any size"). Maps no larger than 224 are framed the same way by every policy.
 ///
-/// The policy (docs/decisions.md):
-/// - a map no larger than 224 on either side is placed at the top-left, unscaled, and the
-///   rest of the frame is padded with obstacles — exactly what lies outside a map for a
-///   planner, so a small map is predicted without distortion;
-/// - a larger map is downscaled uniformly by `k = max(width, height) / 224` (aspect kept, then
-///   padded): a model cell is occupied when any map cell it covers is, so thin walls survive
-///   (a passage narrower than `k` cells may close: the prediction is guidance only, the
-///   planner still checks every edge on the full-resolution grid);
-/// - the prediction comes back by nearest neighbour: each map cell takes the model cell that
+/// ```
+/// use cnrrt_predict::{FramePolicy, ModelFrame};
+/// let squash = ModelFrame::with_policy(1024, 1024, FramePolicy::Squash);
+/// assert_eq!((squash.frame_width(), squash.scale()), (224, 1024.0 / 224.0));
+/// let native = ModelFrame::with_policy(1024, 1024, FramePolicy::Native { max_side: 1024 });
+/// assert_eq!((native.frame_width(), native.scale()), (1024, 1.0));
+/// let capped = ModelFrame::with_policy(1024, 1024, FramePolicy::Native { max_side: 512 });
+/// assert_eq!((capped.frame_width(), capped.scale()), (512, 2.0));
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FramePolicy {
+    /// Downscale the map uniformly into one 224 × 224 frame (the first model's policy): one
+    /// inference of fixed cost, but a passage narrower than the scale closes.
+    Squash,
+    /// Run the fully convolutional network at the map's own resolution, on a frame of the
+    /// map's size rounded up to [`FRAME_STEP`] (at least 224 a side); a map larger than
+    /// `max_side` on a side is downscaled uniformly to fit `max_side`. Inference time grows
+    /// with the frame's area.
+    Native {
+        /// The largest frame side (rounded down to [`FRAME_STEP`], at least 224).
+        max_side: usize,
+    },
+}
+
+impl Default for FramePolicy {
+    /// [`FramePolicy::Squash`]: on the tuning collection it covered more LTA* waypoints than
+    /// running at native resolution, at a fixed cost (docs/decisions.md, "The second guidance
+    /// model").
+    fn default() -> Self {
+        FramePolicy::Squash
+    }
+}
+
+impl FramePolicy {
+    /// [`FramePolicy::Native`] up to 1024 a side (what `native` parses to).
+    pub const NATIVE: FramePolicy = FramePolicy::Native { max_side: 1024 };
+}
+
+impl std::fmt::Display for FramePolicy {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            FramePolicy::Squash => f.write_str("squash"),
+            FramePolicy::Native { max_side } => write!(f, "native:{max_side}"),
+        }
+    }
+}
+
+impl std::str::FromStr for FramePolicy {
+    type Err = String;
+    /// `squash`, `native` (up to 1024) or `native:N`.
+    fn from_str(s: &str) -> Result<Self, String> {
+        let bad = || {
+            format!("unknown frame policy {s:?}; expected squash, native or native:N (N >= 224)")
+        };
+        match s.split_once(':') {
+            None if s == "squash" => Ok(FramePolicy::Squash),
+            None if s == "native" => Ok(FramePolicy::NATIVE),
+            Some(("native", n)) => match n.parse::<usize>() {
+                Ok(max_side) if max_side >= MODEL_SIDE => Ok(FramePolicy::Native { max_side }),
+                _ => Err(bad()),
+            },
+            _ => Err(bad()),
+        }
+    }
+}
+
+/// How a `width × height` map sits in the model's input frame.
+///
+/// - A map no larger than 224 on either side is placed at the top-left of a `224 × 224` frame,
+///   unscaled, and the rest of the frame is padded with obstacles — exactly what lies outside a
+///   map for a planner, so a small map is predicted without distortion.
+/// - A larger map is framed by its [`FramePolicy`]: downscaled uniformly by
+///   `k = max(width, height) / side` (aspect kept, then padded). A frame cell is occupied when
+///   any map cell it covers is, so thin walls survive (a passage narrower than `k` cells may
+///   close: the prediction is guidance only, the planner still checks every edge on the
+///   full-resolution grid).
+/// - The prediction comes back by nearest neighbour: each map cell takes the frame cell that
 ///   contains its centre.
 ///
 /// ```
@@ -32,54 +105,90 @@ pub struct ModelFrame {
     width: usize,
     height: usize,
     scale: f64,
+    frame_width: usize,
+    frame_height: usize,
 }
 
 impl ModelFrame {
-    /// The frame for a `width × height` map.
+    /// The squashing frame ([`FramePolicy::Squash`]) for a `width × height` map.
     pub fn new(width: usize, height: usize) -> Self {
-        let side = width.max(height) as f64;
-        let scale = (side / MODEL_SIDE as f64).max(1.0);
-        Self {
-            width,
-            height,
-            scale,
+        Self::with_policy(width, height, FramePolicy::Squash)
+    }
+
+    /// The frame `policy` gives a `width × height` map.
+    pub fn with_policy(width: usize, height: usize, policy: FramePolicy) -> Self {
+        let longest = width.max(height) as f64;
+        match policy {
+            FramePolicy::Squash => Self {
+                width,
+                height,
+                scale: (longest / MODEL_SIDE as f64).max(1.0),
+                frame_width: MODEL_SIDE,
+                frame_height: MODEL_SIDE,
+            },
+            FramePolicy::Native { max_side } => {
+                let max_side = (max_side / FRAME_STEP * FRAME_STEP).max(MODEL_SIDE);
+                let scale = (longest / max_side as f64).max(1.0);
+                let side = |cells: usize| {
+                    let scaled = (cells as f64 / scale).ceil() as usize;
+                    scaled.div_ceil(FRAME_STEP).max(1) * FRAME_STEP
+                };
+                Self {
+                    width,
+                    height,
+                    scale,
+                    frame_width: side(width).clamp(MODEL_SIDE, max_side),
+                    frame_height: side(height).clamp(MODEL_SIDE, max_side),
+                }
+            }
         }
     }
 
-    /// Map cells per model cell along each axis (1 for maps up to 224 a side).
+    /// Map cells per frame cell along each axis (1 for maps up to 224 a side).
     pub fn scale(&self) -> f64 {
         self.scale
     }
 
-    /// The model cell `(row, col)` containing the centre of map cell `(row, col)`.
-    pub fn model_cell(&self, row: usize, col: usize) -> (usize, usize) {
-        let m = |i: usize| (((i as f64 + 0.5) / self.scale) as usize).min(MODEL_SIDE - 1);
-        (m(row), m(col))
+    /// Columns of the frame the network runs on.
+    pub fn frame_width(&self) -> usize {
+        self.frame_width
     }
 
-    /// A map point (cell-centre coordinates) in model coordinates.
+    /// Rows of the frame the network runs on.
+    pub fn frame_height(&self) -> usize {
+        self.frame_height
+    }
+
+    /// The frame cell `(row, col)` containing the centre of map cell `(row, col)`.
+    pub fn model_cell(&self, row: usize, col: usize) -> (usize, usize) {
+        let m = |i: usize, side: usize| (((i as f64 + 0.5) / self.scale) as usize).min(side - 1);
+        (m(row, self.frame_height), m(col, self.frame_width))
+    }
+
+    /// A map point (cell-centre coordinates) in frame coordinates.
     pub fn to_model(&self, p: &Point) -> Point {
         let m = |v: f64| (v + 0.5) / self.scale - 0.5;
         Point::new(m(p.x), m(p.y))
     }
 
-    /// The map as the model sees it: `224 × 224`, padding occupied.
+    /// The map as the network sees it: `frame_width × frame_height`, padding occupied.
     pub fn grid(&self, grid: &OccupancyGrid) -> OccupancyGrid {
-        let mut occupied = vec![true; MODEL_SIDE * MODEL_SIDE];
+        let (fw, fh) = (self.frame_width, self.frame_height);
+        let mut occupied = vec![true; fw * fh];
         if self.scale == 1.0 {
             for r in 0..grid.height() {
                 let row = &grid.cells()[r * grid.width()..(r + 1) * grid.width()];
-                occupied[r * MODEL_SIDE..r * MODEL_SIDE + grid.width()].copy_from_slice(row);
+                occupied[r * fw..r * fw + grid.width()].copy_from_slice(row);
             }
         } else {
-            // Each map cell marks the model cell holding its centre free or occupied; a model
+            // Each map cell marks the frame cell holding its centre free or occupied; a frame
             // cell is free only if every map cell in it is free.
-            let mut seen = vec![false; MODEL_SIDE * MODEL_SIDE];
-            let mut any_occupied = vec![false; MODEL_SIDE * MODEL_SIDE];
+            let mut seen = vec![false; fw * fh];
+            let mut any_occupied = vec![false; fw * fh];
             for r in 0..grid.height() {
                 for c in 0..grid.width() {
                     let (mr, mc) = self.model_cell(r, c);
-                    let i = mr * MODEL_SIDE + mc;
+                    let i = mr * fw + mc;
                     seen[i] = true;
                     any_occupied[i] |= grid.cells()[r * grid.width() + c];
                 }
@@ -88,17 +197,16 @@ impl ModelFrame {
                 occupied[i] = !seen[i] || any_occupied[i];
             }
         }
-        OccupancyGrid::from_cells(MODEL_SIDE, MODEL_SIDE, occupied)
-            .expect("224 x 224 is a valid grid size")
+        OccupancyGrid::from_cells(fw, fh, occupied).expect("a frame no larger than its map or 224")
     }
 
-    /// A model-frame channel (`224 × 224`, row-major) brought back to the map's size.
+    /// A frame channel (`frame_width × frame_height`, row-major) brought back to the map's size.
     pub fn to_map(&self, channel: &[f32]) -> Vec<f32> {
         let mut out = Vec::with_capacity(self.width * self.height);
         for r in 0..self.height {
             for c in 0..self.width {
                 let (mr, mc) = self.model_cell(r, c);
-                out.push(channel[mr * MODEL_SIDE + mc]);
+                out.push(channel[mr * self.frame_width + mc]);
             }
         }
         out
@@ -148,6 +256,48 @@ mod tests {
                 .filter(|&(rr, cc)| m.get(rr, cc) == Some(false))
                 .count();
             assert_eq!(free_inside, (footprint_rows + 1) * MODEL_SIDE - 1);
+        }
+    }
+
+    #[test]
+    fn native_frames_keep_the_resolution_up_to_their_cap() {
+        let native = FramePolicy::Native { max_side: 1024 };
+        // 300 x 500: frame 320 x 512 at scale 1; the map sits unscaled at the top-left.
+        let f = ModelFrame::with_policy(300, 500, native);
+        assert_eq!(
+            (f.frame_width(), f.frame_height(), f.scale()),
+            (320, 512, 1.0)
+        );
+        let g = OccupancyGrid::from_fn(300, 500, |r, c| (r + c) % 7 == 0).unwrap();
+        let m = f.grid(&g);
+        for r in 0..512 {
+            for c in 0..320 {
+                let inside = r < 500 && c < 300;
+                let expected = !inside || (r + c) % 7 == 0;
+                assert_eq!(m.get(r, c), Some(expected), "({r}, {c})");
+            }
+        }
+        // Small maps: the same 224 frame as squashing.
+        assert_eq!(
+            ModelFrame::with_policy(100, 50, native),
+            ModelFrame::new(100, 50)
+        );
+        // Above the cap: a uniform downscale to it, rounded to the step.
+        let capped = ModelFrame::with_policy(2000, 1000, FramePolicy::Native { max_side: 500 });
+        assert_eq!((capped.frame_width(), capped.frame_height()), (480, 256));
+        assert_eq!(capped.scale(), 2000.0 / 480.0);
+        assert_eq!(capped.model_cell(999, 1999), (239, 479));
+    }
+
+    #[test]
+    fn frame_policies_parse_and_print() {
+        for p in [FramePolicy::Squash, FramePolicy::Native { max_side: 512 }] {
+            assert_eq!(p.to_string().parse::<FramePolicy>(), Ok(p));
+        }
+        assert_eq!("native".parse::<FramePolicy>(), Ok(FramePolicy::NATIVE));
+        assert_eq!(FramePolicy::default(), FramePolicy::Squash);
+        for bad in ["", "native:100", "native:x", "tiles"] {
+            assert!(bad.parse::<FramePolicy>().is_err(), "{bad}");
         }
     }
 

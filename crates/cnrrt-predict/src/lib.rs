@@ -12,8 +12,12 @@
 //! robustness experiment (paper §4.5).
 //!
 //! The model contract: one float32 input `1×3×224×224` in the encoding of
-//! [`cnrrt_dataset::encode_input`], one float32 output `1×2×224×224` of probabilities. Maps of
-//! another size are fitted to the model by [`ModelFrame`] (padding or downscaling, see there).
+//! [`cnrrt_dataset::encode_input`], one float32 output `1×2×224×224` of probabilities. A model
+//! whose file leaves height and width free (as `training/train.py` exports it) also runs on
+//! larger frames. Maps of another size are fitted to the model by [`ModelFrame`] under a
+//! [`FramePolicy`]: padding small maps, and for large ones either downscaling
+//! ([`FramePolicy::Squash`], the default) or running at the map's own resolution
+//! ([`FramePolicy::Native`]).
 //!
 //! ```no_run
 //! use cnrrt_core::Point;
@@ -33,7 +37,7 @@ mod frame;
 pub mod noise;
 mod predictor;
 
-pub use frame::ModelFrame;
+pub use frame::{FRAME_STEP, FramePolicy, ModelFrame};
 pub use predictor::{MaskKind, PredictError, Prediction, Predictor};
 
 /// The side of the square input and output the shipped model works at.

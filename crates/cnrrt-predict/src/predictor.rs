@@ -1,10 +1,11 @@
 //! Loading the ONNX model with tract and running it.
-use crate::frame::ModelFrame;
+use crate::frame::{FramePolicy, ModelFrame};
 use crate::{INPUT_CHANNELS, MODEL_SIDE, OUTPUT_CHANNELS};
 use cnrrt_core::Point;
 use cnrrt_grid::{Mask, OccupancyGrid};
+use std::collections::HashMap;
 use std::path::Path;
-use std::sync::Arc;
+use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 use tract_onnx::prelude::*;
 use tract_onnx::tract_hir::infer::Factoid;
@@ -161,10 +162,22 @@ impl Prediction {
     }
 }
 
-/// A loaded, optimised model; cheap to share across threads (`Send + Sync`, runs take `&self`).
+/// A runnable plan per frame size `(width, height)`.
+type Plans = HashMap<(usize, usize), Arc<TypedRunnableModel>>;
+
+/// A loaded, optimised model; cheap to share across threads (`Send + Sync`, runs take `&self`,
+/// clones share the model and its plans).
+///
+/// The plan for the 224 × 224 frame is optimised at load and run once on an empty map, so the
+/// first query in a process costs about what later ones do (that one-time work is part of
+/// [`Predictor::load_time`]). Plans for larger frames ([`FramePolicy::Native`]) are optimised
+/// on first use and kept.
 #[derive(Clone, Debug)]
 pub struct Predictor {
-    plan: Arc<TypedRunnableModel>,
+    model: Arc<InferenceModel>,
+    plans: Arc<Mutex<Plans>>,
+    any_size: bool,
+    policy: FramePolicy,
     name: String,
     load_time: Duration,
 }
@@ -192,25 +205,55 @@ impl Predictor {
         let model = tract_onnx::onnx()
             .model_for_read(&mut &bytes[..])
             .map_err(not_onnx)?;
-        check_declared_input(&model, &name)?;
-        let input = f32::fact([1, INPUT_CHANNELS, MODEL_SIDE, MODEL_SIDE]);
-        let typed = model
-            .with_input_fact(0, input.into())
-            .and_then(|m| m.into_optimized())
-            .map_err(|e| PredictError::InputShape {
-                name: name.clone(),
-                found: format!(
-                    "an input tract cannot run at 1x3x224x224 ({})",
-                    first_line(&e)
-                ),
-            })?;
-        check_output(&typed, &name)?;
-        let plan = typed.into_runnable().map_err(not_onnx)?;
-        Ok(Self {
-            plan,
+        let any_size = check_declared_input(&model, &name)?;
+        let plan = optimise(&model, MODEL_SIDE, MODEL_SIDE, &name)?;
+        let mut plans = HashMap::new();
+        plans.insert((MODEL_SIDE, MODEL_SIDE), plan);
+        let predictor = Self {
+            model: Arc::new(model),
+            plans: Arc::new(Mutex::new(plans)),
+            any_size,
+            policy: FramePolicy::default(),
             name,
+            load_time: Duration::ZERO,
+        };
+        // The warm-up run: a process's first run pays one-time costs (tract's kernel choice,
+        // first-touch memory), which belong to loading, not to the first query.
+        let empty = vec![0.0; INPUT_CHANNELS * MODEL_SIDE * MODEL_SIDE];
+        predictor.run_frame(&empty, MODEL_SIDE, MODEL_SIDE)?;
+        Ok(Self {
             load_time: started.elapsed(),
+            ..predictor
         })
+    }
+
+    /// The same model with another frame policy for maps larger than 224 (plans are shared).
+    /// A model whose file fixes its input at 224 × 224 always squashes.
+    ///
+    /// ```no_run
+    /// use cnrrt_predict::{FramePolicy, Predictor};
+    /// let squashing = Predictor::load("fixtures/models/guidance.onnx")?
+    ///     .with_frame_policy(FramePolicy::Squash);
+    /// assert_eq!(squashing.frame_policy(), FramePolicy::Squash);
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    pub fn with_frame_policy(self, policy: FramePolicy) -> Self {
+        Self { policy, ..self }
+    }
+
+    /// The policy that frames maps larger than 224 (squash for a fixed-size model).
+    pub fn frame_policy(&self) -> FramePolicy {
+        if self.any_size {
+            self.policy
+        } else {
+            FramePolicy::Squash
+        }
+    }
+
+    /// Whether the model's file leaves its input's height and width free, so it can run on
+    /// frames other than 224 × 224.
+    pub fn runs_any_size(&self) -> bool {
+        self.any_size
     }
 
     /// The model's path or name.
@@ -218,13 +261,18 @@ impl Predictor {
         &self.name
     }
 
-    /// How long loading and optimising took.
+    /// How long loading, optimising and the warm-up run took.
     pub fn load_time(&self) -> Duration {
         self.load_time
     }
 
+    /// The frame a `width × height` map is predicted in.
+    pub fn frame(&self, width: usize, height: usize) -> ModelFrame {
+        ModelFrame::with_policy(width, height, self.frame_policy())
+    }
+
     /// Predicts both regions for a query on `grid` (the planning grid: inflated by the
-    /// margin), fitting the map to the model by [`ModelFrame`].
+    /// margin), fitting the map to the model by its [`ModelFrame`].
     pub fn predict(
         &self,
         grid: &OccupancyGrid,
@@ -238,12 +286,13 @@ impl Predictor {
                 "start {start:?} and goal {goal:?}"
             )));
         }
-        let frame = ModelFrame::new(grid.width(), grid.height());
+        let frame = self.frame(grid.width(), grid.height());
         let model_grid = frame.grid(grid);
         let input =
             cnrrt_dataset::encode_input(&model_grid, &frame.to_model(start), &frame.to_model(goal));
-        let output = self.run_encoded(&input)?;
-        let side = MODEL_SIDE * MODEL_SIDE;
+        let (fw, fh) = (frame.frame_width(), frame.frame_height());
+        let output = self.run_frame(&input, fw, fh)?;
+        let side = fw * fh;
         let channels = [
             frame.to_map(&output[..side]),
             frame.to_map(&output[side..2 * side]),
@@ -259,16 +308,76 @@ impl Predictor {
     /// Runs the model on an encoded input (`3 × 224 × 224`, channel-major, as
     /// [`cnrrt_dataset::encode_input`] makes it); returns `2 × 224 × 224` probabilities.
     pub fn run_encoded(&self, input: &[f32]) -> Result<Vec<f32>, PredictError> {
-        let shape = [1, INPUT_CHANNELS, MODEL_SIDE, MODEL_SIDE];
+        self.run_frame(input, MODEL_SIDE, MODEL_SIDE)
+    }
+
+    /// Runs the model on an encoded `3 × height × width` frame (channel-major); returns
+    /// `2 × height × width` probabilities. Sizes other than 224 × 224 need a model that
+    /// [runs any size](Self::runs_any_size), with sides that are multiples of [`crate::FRAME_STEP`].
+    pub fn run_frame(
+        &self,
+        input: &[f32],
+        width: usize,
+        height: usize,
+    ) -> Result<Vec<f32>, PredictError> {
         let failed = |e: TractError| PredictError::Inference {
             name: self.name.clone(),
             reason: first_line(&e),
         };
-        let tensor = Tensor::from_shape(&shape, input).map_err(failed)?;
-        let outputs = self.plan.run(tvec!(tensor.into())).map_err(failed)?;
+        let plan = self.plan(width, height)?;
+        let tensor =
+            Tensor::from_shape(&[1, INPUT_CHANNELS, height, width], input).map_err(failed)?;
+        let outputs = plan.run(tvec!(tensor.into())).map_err(failed)?;
         let view = outputs[0].to_plain_array_view::<f32>().map_err(failed)?;
         Ok(view.iter().copied().collect())
     }
+
+    /// The plan for a frame size, optimised on first use.
+    fn plan(&self, width: usize, height: usize) -> Result<Arc<TypedRunnableModel>, PredictError> {
+        // A poisoned lock only means another thread panicked while inserting: the map is
+        // still consistent (insertions are whole), so carry on with it.
+        let cached = self
+            .plans
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .get(&(width, height))
+            .cloned();
+        if let Some(plan) = cached {
+            return Ok(plan);
+        }
+        let plan = optimise(&self.model, width, height, &self.name)?;
+        self.plans
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .insert((width, height), plan.clone());
+        Ok(plan)
+    }
+}
+
+/// `model` optimised for a `1 × 3 × height × width` input, its output checked.
+fn optimise(
+    model: &InferenceModel,
+    width: usize,
+    height: usize,
+    name: &str,
+) -> Result<Arc<TypedRunnableModel>, PredictError> {
+    let input = f32::fact([1, INPUT_CHANNELS, height, width]);
+    let typed = model
+        .clone()
+        .with_input_fact(0, input.into())
+        .and_then(|m| m.into_optimized())
+        .map_err(|e| PredictError::InputShape {
+            name: name.to_string(),
+            found: format!(
+                "an input tract cannot run at 1x3x{height}x{width} ({})",
+                first_line(&e)
+            ),
+        })?;
+    check_output(&typed, width, height, name)?;
+    typed.into_runnable().map_err(|e| PredictError::NotOnnx {
+        name: name.to_string(),
+        reason: first_line(&e),
+    })
 }
 
 fn first_line(e: &TractError) -> String {
@@ -283,8 +392,9 @@ fn first_line(e: &TractError) -> String {
 }
 
 /// Checks what the file declares before tract is asked to run it at 1×3×224×224, so a wrong
-/// model gets a specific error rather than a failure deep in the optimiser.
-fn check_declared_input(model: &InferenceModel, name: &str) -> Result<(), PredictError> {
+/// model gets a specific error rather than a failure deep in the optimiser. Returns whether
+/// height and width are left free (the model runs on any frame size).
+fn check_declared_input(model: &InferenceModel, name: &str) -> Result<bool, PredictError> {
     if model.inputs.len() != 1 {
         return Err(PredictError::InputShape {
             name: name.to_string(),
@@ -350,10 +460,15 @@ fn check_declared_input(model: &InferenceModel, name: &str) -> Result<(), Predic
             }
         }
     }
-    Ok(())
+    Ok(dims.len() == 4 && dims[2].is_none() && dims[3].is_none())
 }
 
-fn check_output(model: &TypedModel, name: &str) -> Result<(), PredictError> {
+fn check_output(
+    model: &TypedModel,
+    width: usize,
+    height: usize,
+    name: &str,
+) -> Result<(), PredictError> {
     let wrong = |found: String| PredictError::OutputShape {
         name: name.to_string(),
         found,
@@ -377,7 +492,7 @@ fn check_output(model: &TypedModel, name: &str) -> Result<(), PredictError> {
             found: shape[1],
         });
     }
-    if shape != [1, OUTPUT_CHANNELS, MODEL_SIDE, MODEL_SIDE] {
+    if shape != [1, OUTPUT_CHANNELS, height, width] {
         let dims: Vec<String> = shape.iter().map(|d| d.to_string()).collect();
         return Err(wrong(format!("an output of shape {}", dims.join("x"))));
     }

@@ -3,7 +3,7 @@
 use cnrrt_core::Point;
 use cnrrt_corners::generate::{Density, GeneratorOptions, generate_map};
 use cnrrt_grid::OccupancyGrid;
-use cnrrt_predict::{MaskKind, ModelFrame, PredictError, Predictor};
+use cnrrt_predict::{FramePolicy, MaskKind, ModelFrame, PredictError, Predictor};
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
@@ -64,6 +64,57 @@ fn rust_output_matches_python_within_1e_4() {
     for ch in expected.chunks_exact(224 * 224) {
         assert!(ch.iter().any(|&p| p >= 0.5) && ch.iter().any(|&p| p < 0.5));
     }
+}
+
+#[test]
+fn rust_matches_python_on_a_frame_of_another_size() {
+    let dir = repo().join("fixtures/models/parity");
+    let (_, shape, input) = read_npy(&dir.join("wide_input.npy"));
+    assert_eq!(shape, [3, 256, 288]);
+    let (_, shape, output) = read_npy(&dir.join("wide_output.npy"));
+    assert_eq!(shape, [2, 256, 288]);
+    let expected: Vec<f32> = output
+        .chunks_exact(4)
+        .map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]]))
+        .collect();
+    let x: Vec<f32> = input.iter().map(|&v| f32::from(v)).collect();
+    assert!(shipped().runs_any_size());
+    let got = shipped().run_frame(&x, 288, 256).unwrap();
+    let worst = got
+        .iter()
+        .zip(&expected)
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0f32, f32::max);
+    assert_eq!(got.len(), expected.len());
+    assert!(worst <= 1e-4, "max |rust - python| = {worst}");
+}
+
+#[test]
+fn a_native_frame_is_the_map_padded_to_the_frame_step() {
+    // 300 x 260 under the native policy runs on a 320 x 288 frame: the same as predicting the
+    // map padded with obstacles to that size, cell for cell; squashing differs.
+    let wall = |r: usize, c: usize| (40..220).contains(&r) && (140..146).contains(&c);
+    let map = OccupancyGrid::from_fn(300, 260, wall).unwrap();
+    let padded =
+        OccupancyGrid::from_fn(320, 288, |r, c| r >= 260 || c >= 300 || wall(r, c)).unwrap();
+    let (s, g) = (Point::new(20.0, 130.0), Point::new(280.0, 130.0));
+    let native = shipped()
+        .clone()
+        .with_frame_policy(FramePolicy::Native { max_side: 1024 });
+    let a = native.predict(&map, &s, &g).unwrap();
+    let b = native.predict(&padded, &s, &g).unwrap();
+    for kind in [MaskKind::Waypoint, MaskKind::Path] {
+        for r in 0..260 {
+            for c in 0..300 {
+                assert_eq!(
+                    a.probabilities(kind)[r * 300 + c],
+                    b.probabilities(kind)[r * 320 + c]
+                );
+            }
+        }
+    }
+    let squashed = shipped().clone().with_frame_policy(FramePolicy::Squash);
+    assert_ne!(squashed.predict(&map, &s, &g).unwrap(), a);
 }
 
 #[test]
@@ -174,13 +225,36 @@ fn test_model(name: &str) -> PathBuf {
 }
 
 #[test]
-fn a_model_with_symbolic_sizes_is_fixed_at_224() {
+fn a_model_with_symbolic_sizes_runs_at_224_and_at_other_frames() {
     let p = Predictor::load(test_model("symbolic_input.onnx")).unwrap();
-    let out = p.run_encoded(&vec![1.0; 3 * 224 * 224]).unwrap();
+    assert!(p.runs_any_size());
     // A 1x1 convolution with weights 0.1 over three channels of ones, then a sigmoid.
     let expected = 1.0 / (1.0 + (-0.3f32).exp());
+    let out = p.run_encoded(&vec![1.0; 3 * 224 * 224]).unwrap();
     assert_eq!(out.len(), 2 * 224 * 224);
     assert!(out.iter().all(|v| (v - expected).abs() < 1e-6));
+    let out = p.run_frame(&vec![1.0; 3 * 256 * 288], 288, 256).unwrap();
+    assert_eq!(out.len(), 2 * 256 * 288);
+    assert!(out.iter().all(|v| (v - expected).abs() < 1e-6));
+    // A wrong input length is a typed error, not a panic.
+    assert!(matches!(
+        p.run_frame(&[1.0; 10], 288, 256),
+        Err(PredictError::Inference { .. })
+    ));
+}
+
+#[test]
+fn a_model_fixed_at_224_squashes_larger_maps() {
+    let p = Predictor::load(test_model("fixed_size.onnx"))
+        .unwrap()
+        .with_frame_policy(FramePolicy::Native { max_side: 1024 });
+    assert!(!p.runs_any_size());
+    assert_eq!(p.frame_policy(), FramePolicy::Squash);
+    let grid = OccupancyGrid::new(500, 300).unwrap();
+    let pred = p
+        .predict(&grid, &Point::new(1.0, 1.0), &Point::new(400.0, 200.0))
+        .unwrap();
+    assert_eq!((pred.width(), pred.height()), (500, 300));
 }
 
 #[test]

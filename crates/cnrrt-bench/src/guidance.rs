@@ -1,0 +1,530 @@
+//! `cnrrt-bench guidance`: guidance models compared (docs/results/guidance.md).
+//!
+//! For each model: file size, load time, warm inference on a 224 × 224 map, the first
+//! inference in a fresh process, the waypoint recall on the fixtures and on each evaluation
+//! family, and Convex-Neural RRT*'s success and length under both profiles, with the LTA*
+//! label as the oracle row. For the first model, the frame policies for maps larger than 224
+//! on the Moving AI street maps.
+use crate::reliability::{
+    Collection, MaskSource, ReliabilityResult, SetProblem, Variant, collection_problems, median,
+    recall_of, run_reliability,
+};
+use crate::{progress_bar, provenance};
+use cnrrt::{FramePolicy, PlannerKind, Predictor, Profile};
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+/// The command line of `cnrrt-bench guidance`.
+#[derive(Clone, Debug, clap::Args)]
+pub struct GuidanceArgs {
+    /// Models to compare (comma-separated ONNX files). The first is the one the frame-policy
+    /// table measures.
+    #[arg(
+        long,
+        value_delimiter = ',',
+        default_value = "fixtures/models/guidance.onnx"
+    )]
+    pub models: Vec<PathBuf>,
+    /// Seeds per planner and problem.
+    #[arg(long, default_value_t = 5)]
+    pub seeds: u64,
+    /// `eval` (the committed sets: the figures to report) or `tune` (generated from seeds of
+    /// their own, 20 maps per set: for choosing a model or its operating point).
+    #[arg(long, default_value = "eval")]
+    pub collection: String,
+    /// Frame policies for maps larger than 224 (comma-separated: squash, native, native:N).
+    #[arg(
+        long,
+        value_delimiter = ',',
+        default_value = "squash,native:512,native:1024"
+    )]
+    pub frames: Vec<FramePolicy>,
+    /// Fresh processes per model for the first-inference figure.
+    #[arg(long, default_value_t = 7)]
+    pub processes: usize,
+    /// Output folder for guidance.md and guidance.json.
+    #[arg(long, default_value = "docs/results")]
+    pub out: PathBuf,
+}
+
+type Failure = Box<dyn std::error::Error>;
+
+/// What one fresh process measured: load, then two inferences on the same map.
+#[derive(Clone, Copy, Debug, serde::Serialize, serde::Deserialize)]
+pub struct FreshProcess {
+    /// Seconds to load and optimise the model (warm-up run included).
+    pub load_s: f64,
+    /// Seconds of the process's first inference.
+    pub first_s: f64,
+    /// Seconds of its second.
+    pub second_s: f64,
+}
+
+/// The 224 × 224 query the speed figures use: the first hard fixture.
+fn speed_query() -> Result<cnrrt::Query, Failure> {
+    crate::fixture_problems(crate::reliability::fixtures_root().join("maps"))?
+        .into_iter()
+        .find(|p| p.density == cnrrt::corners::generate::Density::Hard)
+        .map(|p| p.query)
+        .ok_or_else(|| "no hard fixture in fixtures/maps".into())
+}
+
+/// Loads `model`, predicts twice on the speed query and returns the times: run in a fresh
+/// process by `cnrrt-bench first-inference`.
+pub fn first_inference(model: &Path) -> Result<FreshProcess, Failure> {
+    let q = &speed_query()?;
+    let predictor = Predictor::load(model)?;
+    let time = || -> Result<f64, Failure> {
+        let t = Instant::now();
+        predictor.predict(&q.planning, &q.problem.start, &q.problem.goal)?;
+        Ok(t.elapsed().as_secs_f64())
+    };
+    let first_s = time()?;
+    let second_s = time()?;
+    Ok(FreshProcess {
+        load_s: predictor.load_time().as_secs_f64(),
+        first_s,
+        second_s,
+    })
+}
+
+/// Spawns `cnrrt-bench first-inference` `n` times and returns the processes' figures.
+fn fresh_processes(model: &Path, n: usize) -> Result<Vec<FreshProcess>, Failure> {
+    let exe = std::env::current_exe()?;
+    (0..n)
+        .map(|_| {
+            let out = std::process::Command::new(&exe)
+                .arg("first-inference")
+                .arg("--model")
+                .arg(model)
+                .output()?;
+            if !out.status.success() {
+                return Err(format!(
+                    "first-inference on {} failed: {}",
+                    model.display(),
+                    String::from_utf8_lossy(&out.stderr).trim()
+                )
+                .into());
+            }
+            Ok(serde_json::from_slice(&out.stdout)?)
+        })
+        .collect()
+}
+
+/// One model's speed figures (milliseconds, medians).
+#[derive(Clone, Debug, serde::Serialize)]
+struct Speed {
+    file_mb: f64,
+    load_ms: f64,
+    warm_ms: f64,
+    fresh_load_ms: f64,
+    fresh_first_ms: f64,
+    /// A whole `cnrrt plan --planner convex-neural-rrt-star` process and its inference.
+    cli: Option<CliCall>,
+}
+
+/// Medians over processes of one `cnrrt plan` call on the speed query.
+#[derive(Clone, Copy, Debug, serde::Serialize)]
+struct CliCall {
+    convex_wall_ms: f64,
+    convex_inference_ms: f64,
+    lta_wall_ms: f64,
+}
+
+/// Times whole `cnrrt plan` processes (the binary next to this one, built by
+/// `cargo build --release -p cnrrt-cli`); `None` when it is not there.
+fn cli_calls(model: &Path, n: usize) -> Result<Option<CliCall>, Failure> {
+    let exe = std::env::current_exe()?;
+    let cli = exe.with_file_name(format!("cnrrt{}", std::env::consts::EXE_SUFFIX));
+    if !cli.exists() {
+        eprintln!("{} not found: no `cnrrt plan` timings", cli.display());
+        return Ok(None);
+    }
+    let map = crate::reliability::fixtures_root().join("maps/hard/map1.png");
+    let call = |planner: &str| -> Result<(f64, Option<f64>), Failure> {
+        let started = Instant::now();
+        let out = std::process::Command::new(&cli)
+            .args([
+                "plan",
+                "--start",
+                "82,26",
+                "--goal",
+                "206,116",
+                "--json",
+                "--planner",
+            ])
+            .arg(planner)
+            .arg("--map")
+            .arg(&map)
+            .arg("--model")
+            .arg(model)
+            .output()?;
+        let wall = 1e3 * started.elapsed().as_secs_f64();
+        if !out.status.success() {
+            return Err(format!(
+                "cnrrt plan failed: {}",
+                String::from_utf8_lossy(&out.stderr).trim()
+            )
+            .into());
+        }
+        let json: serde_json::Value = serde_json::from_slice(&out.stdout)?;
+        Ok((wall, json["inference_s"].as_f64().map(|s| 1e3 * s)))
+    };
+    let (mut wall, mut inference, mut lta) = (Vec::new(), Vec::new(), Vec::new());
+    for _ in 0..n {
+        let (w, i) = call("convex-neural-rrt-star")?;
+        wall.push(w);
+        inference.extend(i);
+        lta.push(call("lta-star")?.0);
+    }
+    let ms = |v: Vec<f64>| median(v).unwrap_or(f64::NAN);
+    Ok(Some(CliCall {
+        convex_wall_ms: ms(wall),
+        convex_inference_ms: ms(inference),
+        lta_wall_ms: ms(lta),
+    }))
+}
+
+fn speed(model: &Path, processes: usize) -> Result<Speed, Failure> {
+    let q = &speed_query()?;
+    let loads: Vec<f64> = (0..5)
+        .map(|_| Predictor::load(model).map(|p| 1e3 * p.load_time().as_secs_f64()))
+        .collect::<Result<_, _>>()?;
+    let predictor = Predictor::load(model)?;
+    let mut warm = Vec::new();
+    for _ in 0..40 {
+        let t = Instant::now();
+        predictor.predict(&q.planning, &q.problem.start, &q.problem.goal)?;
+        warm.push(1e3 * t.elapsed().as_secs_f64());
+    }
+    let fresh = fresh_processes(model, processes)?;
+    let cli = cli_calls(model, processes)?;
+    let ms = |v: Vec<f64>| median(v).unwrap_or(f64::NAN);
+    Ok(Speed {
+        file_mb: std::fs::metadata(model)?.len() as f64 / 1e6,
+        load_ms: ms(loads),
+        warm_ms: ms(warm),
+        fresh_load_ms: ms(fresh.iter().map(|f| 1e3 * f.load_s).collect()),
+        fresh_first_ms: ms(fresh.iter().map(|f| 1e3 * f.first_s).collect()),
+        cli,
+    })
+}
+
+fn convex_variants() -> Vec<Variant> {
+    Profile::ALL
+        .iter()
+        .map(|&p| Variant::new(PlannerKind::ConvexNeuralRrtStar, p))
+        .collect()
+}
+
+/// Success share and mean length / LTA* of the runs of `label` in sets `keep` selects.
+fn outcome(
+    result: &ReliabilityResult,
+    label: &str,
+    keep: impl Fn(&str) -> bool,
+) -> (f64, Option<f64>) {
+    let mine: Vec<_> = result
+        .runs
+        .iter()
+        .filter(|r| r.variant == label && keep(&r.set))
+        .collect();
+    let ok: Vec<f64> = mine
+        .iter()
+        .filter(|r| r.success)
+        .filter_map(|r| r.ratio)
+        .collect();
+    let success = mine.iter().filter(|r| r.success).count() as f64 / mine.len().max(1) as f64;
+    let ratio = (!ok.is_empty()).then(|| ok.iter().sum::<f64>() / ok.len() as f64);
+    (success, ratio)
+}
+
+fn show(v: Option<f64>, digits: usize) -> String {
+    v.map_or("–".into(), |v| format!("{v:.digits$}"))
+}
+
+fn sets_of(problems: &[SetProblem]) -> Vec<String> {
+    let mut sets: Vec<String> = Vec::new();
+    for p in problems {
+        if !sets.contains(&p.set) {
+            sets.push(p.set.clone());
+        }
+    }
+    sets
+}
+
+/// Runs the comparison and writes guidance.md and guidance.json.
+pub fn guidance(args: GuidanceArgs) -> Result<(), Failure> {
+    if args.models.is_empty() {
+        return Err("no models given; expected --models a.onnx,b.onnx".into());
+    }
+    let collection = match args.collection.as_str() {
+        "eval" => Collection::Eval,
+        "tune" => Collection::Tune,
+        other => return Err(format!("unknown collection {other:?}; expected eval or tune").into()),
+    };
+    let all = collection_problems(collection, 20, 10)?;
+    let (large, small): (Vec<SetProblem>, Vec<SetProblem>) =
+        all.into_iter().partition(|p| p.set.starts_with("movingai"));
+    let sets = sets_of(&small);
+    let variants = convex_variants();
+    let label_of = |p: Profile| format!("{} ({p})", PlannerKind::ConvexNeuralRrtStar);
+    let is_family = |s: &str| !s.starts_with("fixtures");
+    let is_fixture = |s: &str| s.starts_with("fixtures");
+
+    let mut md = String::new();
+    let mut json = serde_json::Map::new();
+    let models: Vec<String> = args
+        .models
+        .iter()
+        .map(|m| m.display().to_string())
+        .collect();
+    let frames: Vec<String> = args.frames.iter().map(|f| f.to_string()).collect();
+    let command = format!(
+        "cargo run --release -p cnrrt-bench -- guidance --models {} --seeds {} --collection {} --frames {} --processes {}",
+        models.join(","),
+        args.seeds,
+        args.collection,
+        frames.join(","),
+        args.processes
+    );
+    writeln!(
+        md,
+        "# Guidance models compared ({} collection)\n",
+        args.collection
+    )?;
+    writeln!(md, "Regenerate: `{command}`.\n")?;
+    writeln!(md, "Machine: {}.\n", provenance())?;
+    writeln!(
+        md,
+        "Speed on one 224 × 224 map (the first hard fixture), one core: load = reading, optimising and the warm-up run, in a fresh process and again in a process that has loaded it before (median of 5); warm = median of 40 inferences after load; fresh = the first inference in a new process (`cnrrt-bench first-inference`, median of {} processes). Waypoint recall: the share of LTA* intermediate waypoints inside the waypoint region at threshold 0.5, over the fixtures ({} problems) and over the five evaluation families ({} problems; the worst family in brackets). Convex-Neural RRT*: {} seeds per problem, fixtures and families together, length / LTA* over successful runs. The label row plans on the LTA* label itself (the oracle: no model error).\n",
+        args.processes,
+        small.iter().filter(|p| is_fixture(&p.set)).count(),
+        small.iter().filter(|p| is_family(&p.set)).count(),
+        args.seeds,
+    )?;
+    writeln!(
+        md,
+        "| model | file (MB) | load (ms): fresh process / again | warm inference (ms) | fresh-process first inference (ms) | recall, fixtures | recall, families (worst) | paper: success | paper: length / LTA* | practical: success | practical: length / LTA* |\n|---|---|---|---|---|---|---|---|---|---|---|"
+    )?;
+    let mut per_model = Vec::new();
+    let mut speeds = Vec::new();
+    for (i, model) in args.models.iter().enumerate() {
+        eprintln!(
+            "model {} of {}: {}",
+            i + 1,
+            args.models.len(),
+            model.display()
+        );
+        let speed = speed(model, args.processes)?;
+        let predictor = Predictor::load(model)?;
+        let bar = progress_bar(small.len() * variants.len() * args.seeds as usize);
+        let result = run_reliability(
+            &small,
+            &variants,
+            args.seeds,
+            &predictor,
+            MaskSource::Model,
+            |d| bar.set_position(d as u64),
+        )?;
+        bar.finish_and_clear();
+        let worst = sets
+            .iter()
+            .filter(|s| is_family(s))
+            .filter_map(|s| recall_of(&result.coverage, |c| &c.set == s))
+            .reduce(f64::min);
+        let (ps, pl) = outcome(&result, &label_of(Profile::Paper), |_| true);
+        let (qs, ql) = outcome(&result, &label_of(Profile::Practical), |_| true);
+        writeln!(
+            md,
+            "| `{}` | {:.1} | {:.1} / {:.1} | {:.2} | {:.2} | {} | {} ({}) | {:.1}% | {} | {:.1}% | {} |",
+            model.display(),
+            speed.file_mb,
+            speed.fresh_load_ms,
+            speed.load_ms,
+            speed.warm_ms,
+            speed.fresh_first_ms,
+            show(recall_of(&result.coverage, |c| is_fixture(&c.set)), 3),
+            show(recall_of(&result.coverage, |c| is_family(&c.set)), 3),
+            show(worst, 3),
+            100.0 * ps,
+            show(pl, 4),
+            100.0 * qs,
+            show(ql, 4),
+        )?;
+        json.insert(
+            model.display().to_string(),
+            serde_json::json!({ "speed": speed, "runs": result.runs, "coverage": result.coverage }),
+        );
+        speeds.push((model.display().to_string(), speed));
+        per_model.push(result);
+    }
+    let bar = progress_bar(small.len() * variants.len() * args.seeds as usize);
+    let first = Predictor::load(&args.models[0])?;
+    let label = run_reliability(
+        &small,
+        &variants,
+        args.seeds,
+        &first,
+        MaskSource::Label,
+        |d| bar.set_position(d as u64),
+    )?;
+    bar.finish_and_clear();
+    let (ps, pl) = outcome(&label, &label_of(Profile::Paper), |_| true);
+    let (qs, ql) = outcome(&label, &label_of(Profile::Practical), |_| true);
+    writeln!(
+        md,
+        "| the LTA* label (oracle) | – | – | 0 | 0 | 1 | 1 (1) | {:.1}% | {} | {:.1}% | {} |",
+        100.0 * ps,
+        show(pl, 4),
+        100.0 * qs,
+        show(ql, 4)
+    )?;
+    json.insert("label".into(), serde_json::json!({ "runs": label.runs }));
+
+    writeln!(
+        md,
+        "\n## One `cnrrt plan` call\n\nWhole processes of `cnrrt plan --json` on the same query (model load, corners, inference and planning; median of {} processes), with the inference time the JSON reports, and `--planner lta-star` beside it.\n",
+        args.processes
+    )?;
+    writeln!(
+        md,
+        "| model | convex-neural-rrt-star call (ms) | its inference (ms) | lta-star call (ms) |\n|---|---|---|---|"
+    )?;
+    for (name, speed) in &speeds {
+        match speed.cli {
+            Some(c) => writeln!(
+                md,
+                "| `{name}` | {:.1} | {:.2} | {:.1} |",
+                c.convex_wall_ms, c.convex_inference_ms, c.lta_wall_ms
+            )?,
+            None => writeln!(md, "| `{name}` | – | – | – |")?,
+        }
+    }
+    writeln!(
+        md,
+        "\n## `{}` per set: the model against the label\n",
+        args.models[0].display()
+    )?;
+    writeln!(
+        md,
+        "Convex-Neural RRT*'s success with the model's region and with the LTA* label as the region; the gap is the model's share of the failures.\n"
+    )?;
+    writeln!(
+        md,
+        "| set | waypoint recall | paper: model | paper: label | paper gap (points) | practical: model | practical: label |\n|---|---|---|---|---|---|---|"
+    )?;
+    let model_result = &per_model[0];
+    for set in &sets {
+        let here = |s: &str| s == set;
+        let (pm, _) = outcome(model_result, &label_of(Profile::Paper), here);
+        let (pla, _) = outcome(&label, &label_of(Profile::Paper), here);
+        let (qm, _) = outcome(model_result, &label_of(Profile::Practical), here);
+        let (qla, _) = outcome(&label, &label_of(Profile::Practical), here);
+        writeln!(
+            md,
+            "| {set} | {} | {:.1}% | {:.1}% | {:+.1} | {:.1}% | {:.1}% |",
+            show(recall_of(&model_result.coverage, |c| &c.set == set), 3),
+            100.0 * pm,
+            100.0 * pla,
+            100.0 * (pm - pla),
+            100.0 * qm,
+            100.0 * qla,
+        )?;
+    }
+
+    // Frame policies on the street maps.
+    writeln!(
+        md,
+        "\n## Maps larger than 224: frame policies for `{}`\n",
+        args.models[0].display()
+    )?;
+    writeln!(
+        md,
+        "{} ({} queries per size, margin 0). Inference is the median per query (its first run at a new frame size includes optimising the plan for that size); Neural RRT* and Neural Informed RRT* use the path region, Convex-Neural RRT* the waypoint region.\n",
+        match collection {
+            Collection::Eval =>
+                "The Berlin street maps of `fixtures/movingai`, their longest queries. Berlin is a training city (the dataset crops 224 × 224 windows from the 1024 map), so these maps are not held out; Boston and Paris are (the city-crop family above)",
+            Collection::Tune =>
+                "The tuning collection's stand-in for street maps: generated planning grids scaled up 1×, 2× and 4× (sets named by their size)",
+        },
+        large.iter().filter(|p| p.set == "movingai-1024").count()
+    )?;
+    let large_variants: Vec<Variant> = vec![
+        Variant::new(PlannerKind::ConvexNeuralRrtStar, Profile::Paper),
+        Variant::new(PlannerKind::ConvexNeuralRrtStar, Profile::Practical),
+        Variant::new(PlannerKind::NeuralRrtStar, Profile::Practical),
+        Variant::new(PlannerKind::NeuralInformedRrtStar, Profile::Practical),
+    ];
+    write!(
+        md,
+        "| frame | set | waypoint recall | inference (ms, median) |"
+    )?;
+    for v in &large_variants {
+        write!(md, " {}: success |", v.label)?;
+    }
+    writeln!(md, " convex-neural-rrt-star (practical): length / LTA* |")?;
+    writeln!(
+        md,
+        "|---|---|---|---|{}---|",
+        "---|".repeat(large_variants.len())
+    )?;
+    let large_sets = sets_of(&large);
+    let mut frames_json = serde_json::Map::new();
+    for &frame in &args.frames {
+        let predictor = Predictor::load(&args.models[0])?.with_frame_policy(frame);
+        let bar = progress_bar(large.len() * large_variants.len() * args.seeds as usize);
+        let result = run_reliability(
+            &large,
+            &large_variants,
+            args.seeds,
+            &predictor,
+            MaskSource::Model,
+            |d| bar.set_position(d as u64),
+        )?;
+        bar.finish_and_clear();
+        for set in &large_sets {
+            let here = |s: &str| s == set;
+            let inference = median(
+                result
+                    .runs
+                    .iter()
+                    .filter(|r| &r.set == set && r.variant == large_variants[0].label)
+                    .filter_map(|r| r.inference_s)
+                    .map(|s| 1e3 * s)
+                    .collect(),
+            );
+            write!(
+                md,
+                "| {frame} | {set} | {} | {} |",
+                show(recall_of(&result.coverage, |c| &c.set == set), 3),
+                show(inference, 1)
+            )?;
+            for v in &large_variants {
+                let (s, _) = outcome(&result, &v.label, here);
+                write!(md, " {:.1}% |", 100.0 * s)?;
+            }
+            let (_, ratio) = outcome(&result, &large_variants[1].label, here);
+            writeln!(md, " {} |", show(ratio, 4))?;
+        }
+        frames_json.insert(
+            frame.to_string(),
+            serde_json::json!({ "runs": result.runs, "coverage": result.coverage }),
+        );
+    }
+    json.insert("frames".into(), serde_json::Value::Object(frames_json));
+    json.insert("command".into(), command.into());
+    json.insert("provenance".into(), provenance().into());
+    std::fs::create_dir_all(&args.out)?;
+    let stem = match collection {
+        Collection::Eval => "guidance",
+        Collection::Tune => "guidance-tune",
+    };
+    std::fs::write(args.out.join(format!("{stem}.md")), &md)?;
+    std::fs::write(
+        args.out.join(format!("{stem}.json")),
+        serde_json::to_string(&serde_json::Value::Object(json))?,
+    )?;
+    print!("{md}");
+    Ok(())
+}
