@@ -36,7 +36,9 @@ def main():
                  "--scenario", str(js)])
             e = json.loads(js.read_text())[0]
             base = ["plan", "--map", str(png), "--start", "%g,%g" % tuple(e["start"]),
-                    "--goal", "%g,%g" % tuple(e["goal"]), "--margin", str(e["margin"]), "--json"]
+                    "--goal", "%g,%g" % tuple(e["goal"]), "--margin", str(e["margin"]), "--json",
+                    # The paper profile with the rescue switched: the CLI's default is practical.
+                    "--profile", "paper"]
             problems.append((base, run(base + ["--planner", "lta-star"])["length"]))
         for name, flags in SETS.items():
             ok, n, excess = 0, 0, []
@@ -49,7 +51,7 @@ def main():
                         ok += 1
                         excess.append(v["length"] / optimum - 1)
             mean = 100 * sum(excess) / max(1, len(excess))
-            rows.append(f"| {density} | {name} | {ok}/{n} | +{mean:.2f} % |")
+            rows.append(f"| {density} | {name} | {ok}/{n} | {mean:+.2f} % |")
             print(rows[-1], flush=True)
     commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT,
                             capture_output=True, text=True).stdout.strip()

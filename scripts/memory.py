@@ -85,7 +85,7 @@ def main():
         info, _ = peak_kib(["info", *base])
         rows.append((name, "`cnrrt info` (binary + map load, no plan)", info, None))
         for planner in PLANNERS:
-            args = ["plan", *base, "--start", f"{start[0]},{start[1]}",
+            args = ["plan", *base, "--profile", "paper", "--start", f"{start[0]},{start[1]}",
                     "--goal", f"{goal[0]},{goal[1]}", "--planner", planner, "--json"]
             if planner in LEARNED:
                 kib, res = peak_kib([*args, "--mask", str(mask)])
@@ -93,12 +93,12 @@ def main():
             else:
                 kib, res = peak_kib(args)
                 rows.append((name, planner, kib, res))
-        args = ["plan", *base, "--start", f"{start[0]},{start[1]}", "--goal",
+        args = ["plan", *base, "--profile", "paper", "--start", f"{start[0]},{start[1]}", "--goal",
                 f"{goal[0]},{goal[1]}", "--planner", "rrt-star", "--iterations", "20000", "--json"]
         kib, res = peak_kib(args)
         rows.append((name, "rrt-star, 20 000 iterations (a 20x larger tree)", kib, res))
         for planner in ["convex-neural-rrt-star"]:
-            args = ["plan", *base, "--start", f"{start[0]},{start[1]}",
+            args = ["plan", *base, "--profile", "paper", "--start", f"{start[0]},{start[1]}",
                     "--goal", f"{goal[0]},{goal[1]}", "--planner", planner, "--json"]
             kib, res = peak_kib(args)
             rows.append((name, f"{planner} with the shipped model (model included)", kib, res))

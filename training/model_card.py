@@ -61,6 +61,26 @@ def main():
         for i, p in enumerate(parts)
     )
     families = ", ".join(d.get("families") or []) or "none"
+    if op.get("recall_target"):
+        operating_point = (
+            f"the waypoint logits are shifted by **{op['waypoint_logit_offset']:+.3f}** inside the "
+            f"exported graph, chosen on the validation split so that threshold 0.5 covers "
+            f"{100 * op['recall_target']:.0f} % of its LTA* waypoints (`train.py --recall-target`); "
+            "the path channel is not shifted."
+        )
+    else:
+        operating_point = (
+            "the network's own probabilities at threshold 0.5 (no logit shift, `train.py "
+            "--recall-target 0`). Shifting the waypoint logits buys recall (0.97 on the "
+            "validation split at +5.35) but costs the paper profile's Convex-Neural RRT* "
+            "success; the choice was made on the tuning collection (docs/decisions.md, \"The "
+            "second guidance model\"; the shifted model is a row of the candidate table)."
+        )
+    # The first part of this run was a candidate run of scripts/train_candidates.sh, whose
+    # checkpoint predates the record of commands.
+    for part in t.get("parts") or []:
+        if part["command"] == "(not recorded by this checkpoint)":
+            part["command"] = "(the 2-epoch candidate run of scripts/train_candidates.sh; its checkpoint predates the record of commands)"
     speed = (
         f"- Inference on one 224×224 map, one core (tract 0.23, criterion median of "
         f"`cargo bench -p cnrrt-predict --bench predict`): **{infer:.2f} ms**; loading, optimising "
@@ -86,10 +106,7 @@ which the training command writes, `docs/results/guidance.md`, which
   RRT*. The planners threshold at 0.5. One network with two channels rather than the paper's two
   models: one inference serves all three planners and one training run fits the machine
   (docs/decisions.md).
-- Operating point: the waypoint logits are shifted by **{op.get('waypoint_logit_offset', 0):+.3f}**
-  inside the exported graph, chosen on the validation split so that threshold 0.5 covers
-  {100 * op.get('recall_target', 0):.0f} % of its LTA* waypoints (`train.py --recall-target`);
-  the path channel is not shifted.
+- Operating point: {operating_point}
 - Trained from scratch. The paper's encoder is a frozen ImageNet ResNet50; pretrained weights
   cannot be downloaded here, and a ResNet50 would not meet the CPU budget in tract.
 
@@ -141,9 +158,14 @@ which the training command writes, `docs/results/guidance.md`, which
   the Python input equals the Rust encoding of the same regenerated sample.
 
 ## Candidate architectures
-From `docs/results/guidance.md` (the command is there). Each candidate was trained on this
-dataset for the same 2 epochs (`scripts/train_candidates.sh`), calibrated the same way; the
-shipped model is the chosen candidate trained on (the last rows of its history above).
+From `docs/results/guidance.md` (`scripts/train_candidates.sh` makes every model and runs it).
+`v2-2-epochs` and `unet-8-s4-2-epochs` were trained on this dataset for the same 2 epochs;
+the shipped model is `v2-2-epochs` trained on to 12 epochs (its history above);
+`v2-recall-0.97` is the shipped network with the waypoint logits shifted to cover 97 % of the
+validation split's waypoints; `first-model` is the model this one replaces (the stride-2,
+base-12 U-Net trained on 6 344 polygon-map samples). The time of architectures not trained
+(random weights: the time does not depend on them) is in docs/decisions.md
+(`scripts/candidate_timings.sh`).
 
 {section(guidance, '') if guidance else '(run the guidance benchmark)'}
 
@@ -163,7 +185,7 @@ encoder; nothing pretrained can be downloaded here and training must fit two CPU
 | loss | cross-entropy with class-balancing weights | BCE with positive weights {', '.join(f'{w:.1f}' for w in t['pos_weight'])} (√(negatives/positives) per channel) + soft Dice |
 | encoder | ResNet50 pretrained on ImageNet, frozen; only the decoder trained | a small U-Net trained from scratch ({card['architecture']}, {card['parameters']:,} parameters) |
 | models | one U-Net per mask (224×224×1 output) | one U-Net with two output channels (waypoint and path regions) |
-| threshold | not stated | 0.5, with the waypoint channel's operating point calibrated on the validation split |
+| threshold | not stated | 0.5 on the network's probabilities (a calibrated logit shift was measured, not shipped) |
 
 ## Speed
 {speed}- In the harness (docs/results/guidance.md): the first row of the candidate table.

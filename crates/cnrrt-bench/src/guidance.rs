@@ -293,7 +293,10 @@ pub fn guidance(args: GuidanceArgs) -> Result<(), Failure> {
         "# Guidance models compared ({} collection)\n",
         args.collection
     )?;
-    writeln!(md, "Regenerate: `{command}`.\n")?;
+    writeln!(
+        md,
+        "Regenerate: `{command}` (`scripts/train_candidates.sh` makes the models under `target/models/` and runs this).\n"
+    )?;
     writeln!(md, "Machine: {}.\n", provenance())?;
     writeln!(
         md,
