@@ -193,6 +193,10 @@ encoder; nothing pretrained can be downloaded here and training must fit two CPU
 ## Known limits
 - The planners check every edge exactly, so a poor prediction costs time or length, never
   validity.
+- At threshold 0.5 the model misses some LTA* waypoints, most on the hard fixtures, mazes and
+  the held-out city crops (docs/results/guidance.md has recall per set). Under the paper
+  profile, Convex-Neural RRT* then fails more often than with the label as its mask. The
+  practical profile does not depend on it: 100 % with this model, the others and the label.
 - At native resolution the network's view is its receptive field, not the whole map: on a
   1024 × 1024 map start and goal can be farther apart than the network sees (the frame-policy
   table measures what this costs).
