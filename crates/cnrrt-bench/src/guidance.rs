@@ -32,7 +32,7 @@ pub struct GuidanceArgs {
     /// `eval` (the committed sets: the figures to report) or `tune` (generated from seeds of
     /// their own, 20 maps per set: for choosing a model or its operating point).
     #[arg(long, default_value = "eval")]
-    pub collection: String,
+    pub collection: Collection,
     /// Frame policies for maps larger than 224 (comma-separated: squash, native, native:N).
     #[arg(
         long,
@@ -186,7 +186,8 @@ fn cli_calls(model: &Path, n: usize) -> Result<Option<CliCall>, Failure> {
     }))
 }
 
-fn speed(model: &Path, processes: usize) -> Result<Speed, Failure> {
+/// The speed figures, and the predictor they timed (for the planning runs).
+fn speed(model: &Path, processes: usize) -> Result<(Speed, Predictor), Failure> {
     let q = &speed_query()?;
     let loads: Vec<f64> = (0..5)
         .map(|_| Predictor::load(model).map(|p| 1e3 * p.load_time().as_secs_f64()))
@@ -201,14 +202,15 @@ fn speed(model: &Path, processes: usize) -> Result<Speed, Failure> {
     let fresh = fresh_processes(model, processes)?;
     let cli = cli_calls(model, processes)?;
     let ms = |v: Vec<f64>| median(v).unwrap_or(f64::NAN);
-    Ok(Speed {
+    let speed = Speed {
         file_mb: std::fs::metadata(model)?.len() as f64 / 1e6,
         load_ms: ms(loads),
         warm_ms: ms(warm),
         fresh_load_ms: ms(fresh.iter().map(|f| 1e3 * f.load_s).collect()),
         fresh_first_ms: ms(fresh.iter().map(|f| 1e3 * f.first_s).collect()),
         cli,
-    })
+    };
+    Ok((speed, predictor))
 }
 
 fn convex_variants() -> Vec<Variant> {
@@ -258,11 +260,7 @@ pub fn guidance(args: GuidanceArgs) -> Result<(), Failure> {
     if args.models.is_empty() {
         return Err("no models given; expected --models a.onnx,b.onnx".into());
     }
-    let collection = match args.collection.as_str() {
-        "eval" => Collection::Eval,
-        "tune" => Collection::Tune,
-        other => return Err(format!("unknown collection {other:?}; expected eval or tune").into()),
-    };
+    let collection = args.collection;
     let all = collection_problems(collection, 20, 10)?;
     let (large, small): (Vec<SetProblem>, Vec<SetProblem>) =
         all.into_iter().partition(|p| p.set.starts_with("movingai"));
@@ -319,8 +317,7 @@ pub fn guidance(args: GuidanceArgs) -> Result<(), Failure> {
             args.models.len(),
             model.display()
         );
-        let speed = speed(model, args.processes)?;
-        let predictor = Predictor::load(model)?;
+        let (speed, predictor) = speed(model, args.processes)?;
         let bar = progress_bar(small.len() * variants.len() * args.seeds as usize);
         let result = run_reliability(
             &small,

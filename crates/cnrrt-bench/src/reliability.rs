@@ -37,6 +37,29 @@ pub enum Collection {
     Eval,
 }
 
+impl std::str::FromStr for Collection {
+    type Err = String;
+    /// `eval` or `tune`.
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "eval" => Ok(Collection::Eval),
+            "tune" => Ok(Collection::Tune),
+            other => Err(format!(
+                "unknown collection {other:?}; expected eval or tune"
+            )),
+        }
+    }
+}
+
+impl std::fmt::Display for Collection {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Collection::Eval => "eval",
+            Collection::Tune => "tune",
+        })
+    }
+}
+
 /// The repository's `fixtures/` folder.
 pub fn fixtures_root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fixtures")

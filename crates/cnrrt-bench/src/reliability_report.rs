@@ -14,7 +14,7 @@ pub struct ReliabilityArgs {
     /// `eval` (the committed sets: the figures to report) or `tune` (generated from seeds of
     /// their own: for choosing settings).
     #[arg(long, default_value = "eval")]
-    pub collection: String,
+    pub collection: Collection,
     /// Seeds per variant and problem.
     #[arg(long, default_value_t = 10)]
     pub seeds: u64,
@@ -278,11 +278,7 @@ const HEADER: &str = "| variant | runs | success | invalid paths | length / LTA*
 
 /// Runs the experiment and writes the tables.
 pub fn reliability(args: ReliabilityArgs) -> Result<(), Failure> {
-    let collection = match args.collection.as_str() {
-        "eval" => Collection::Eval,
-        "tune" => Collection::Tune,
-        other => return Err(format!("unknown collection {other:?}; expected eval or tune").into()),
-    };
+    let collection = args.collection;
     let mut settings = PracticalSettings::default();
     for a in &args.practical {
         apply_setting(&mut settings, a)?;

@@ -3,7 +3,7 @@
 use cnrrt_core::Point;
 use cnrrt_corners::generate::{Density, GeneratorOptions, generate_map};
 use cnrrt_grid::OccupancyGrid;
-use cnrrt_predict::{FramePolicy, MaskKind, ModelFrame, PredictError, Predictor};
+use cnrrt_predict::{FramePolicy, MaskKind, ModelFrame, PredictError, Prediction, Predictor};
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
@@ -32,6 +32,22 @@ fn read_npy(path: &Path) -> (String, Vec<usize>, Vec<u8>) {
         .map(|s| s.trim().parse().unwrap())
         .collect();
     (descr, shape, bytes[10 + header_len..].to_vec())
+}
+
+/// `map`'s prediction equals the top-left of `padded`'s, cell for cell, in both regions.
+fn assert_top_left_equal(map: &Prediction, padded: &Prediction) {
+    let (w, h, pw) = (map.width(), map.height(), padded.width());
+    for kind in [MaskKind::Waypoint, MaskKind::Path] {
+        for r in 0..h {
+            for c in 0..w {
+                assert_eq!(
+                    map.probabilities(kind)[r * w + c],
+                    padded.probabilities(kind)[r * pw + c],
+                    "{kind:?} at ({r}, {c})"
+                );
+            }
+        }
+    }
 }
 
 #[test]
@@ -103,16 +119,7 @@ fn a_native_frame_is_the_map_padded_to_the_frame_step() {
         .with_frame_policy(FramePolicy::Native { max_side: 1024 });
     let a = native.predict(&map, &s, &g).unwrap();
     let b = native.predict(&padded, &s, &g).unwrap();
-    for kind in [MaskKind::Waypoint, MaskKind::Path] {
-        for r in 0..260 {
-            for c in 0..300 {
-                assert_eq!(
-                    a.probabilities(kind)[r * 300 + c],
-                    b.probabilities(kind)[r * 320 + c]
-                );
-            }
-        }
-    }
+    assert_top_left_equal(&a, &b);
     let squashed = shipped().clone().with_frame_policy(FramePolicy::Squash);
     assert_ne!(squashed.predict(&map, &s, &g).unwrap(), a);
 }
@@ -177,16 +184,7 @@ fn a_small_map_is_predicted_as_if_padded_with_obstacles() {
     let (s, g) = (Point::new(5.0, 45.0), Point::new(110.0, 45.0));
     let a = shipped().predict(&small, &s, &g).unwrap();
     let b = shipped().predict(&padded, &s, &g).unwrap();
-    for kind in [MaskKind::Waypoint, MaskKind::Path] {
-        for r in 0..90 {
-            for c in 0..120 {
-                assert_eq!(
-                    a.probabilities(kind)[r * 120 + c],
-                    b.probabilities(kind)[r * 224 + c]
-                );
-            }
-        }
-    }
+    assert_top_left_equal(&a, &b);
     assert_eq!(ModelFrame::new(120, 90).scale(), 1.0);
 }
 
