@@ -25,7 +25,7 @@ fn xy(text: &str) -> Result<Point, Box<dyn Error>> {
 
 fn run(args: &[String]) -> Result<(), Box<dyn Error>> {
     let usage = "usage: custom_map MAP START_X,START_Y GOAL_X,GOAL_Y [MARGIN (2)] [SEEDS (10)] [PROFILE (practical)]";
-    let [map, start, goal, rest @ ..] = args else {
+    let [map_file, start, goal, rest @ ..] = args else {
         return Err(usage.into());
     };
     let margin = match rest.first() {
@@ -40,14 +40,16 @@ fn run(args: &[String]) -> Result<(), Box<dyn Error>> {
             .map_err(|_| format!("seeds {s:?}: expected a whole number"))?,
         None => 10,
     };
-    let raw = cnrrt::grid::io::load_map(map)?;
-    let query = cnrrt::Query::new(raw, margin, xy(start)?, xy(goal)?)?;
+    let raw = cnrrt::grid::io::load_map(map_file)?;
+    let map = cnrrt::PreparedMap::new(raw, margin)?;
+    let query = cnrrt::Query::new(xy(start)?, xy(goal)?);
+    map.problem(&query)?; // a bad start or goal is reported before the model loads
     let out = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/pictures/custom_map");
     let profile = match rest.get(2) {
         Some(p) => p.parse()?,
         None => cnrrt::Profile::default(),
     };
-    common::compare(map, &query, seeds, profile, &out)
+    common::compare(map_file, &map, &query, seeds, profile, &out)
 }
 
 fn main() -> ExitCode {

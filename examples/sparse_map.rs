@@ -6,9 +6,16 @@ use std::process::ExitCode;
 
 fn main() -> ExitCode {
     let out = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/pictures/sparse_map");
-    match common::fixture("sparse/map1.png")
-        .and_then(|q| common::compare("sparse/map1.png", &q, 10, common::profile_arg(1)?, &out))
-    {
+    match common::fixture("sparse/map1.png").and_then(|(map, q)| {
+        common::compare(
+            "sparse/map1.png",
+            &map,
+            &q,
+            10,
+            common::profile_arg(1)?,
+            &out,
+        )
+    }) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("error: {e}");

@@ -60,14 +60,13 @@ pub struct Connected {
 /// `runs − 1` extra inferences otherwise. docs/decisions.md says how this follows the paper.
 ///
 /// ```no_run
-/// use cnrrt::{neural_connect, load_predictor, predict_regions, NeuralConnect, Query};
-/// use cnrrt::{core::Point, grid::io};
-/// let raw = io::load_map("fixtures/maps/hard/map1.png")?;
-/// let q = Query::new(raw, 2.0, Point::new(82.0, 26.0), Point::new(206.0, 116.0))?;
+/// use cnrrt::{neural_connect, load_predictor, NeuralConnect, PreparedMap, Query};
+/// let map = PreparedMap::new(cnrrt::grid::io::load_map("fixtures/maps/hard/map1.png")?, 2.0)?;
+/// let q = Query::from_xy([82.0, 26.0], [206.0, 116.0]);
 /// let predictor = load_predictor(None)?;
-/// let first = predict_regions(&predictor, &q)?;
-/// let (s, g) = (q.problem.start, q.problem.goal);
-/// let c = neural_connect(&predictor, &q.planning, &s, &g, first, &NeuralConnect::default())?;
+/// let first = map.predict(&predictor, &q)?;
+/// let (s, g) = (q.start, q.goal);
+/// let c = neural_connect(&predictor, map.planning(), &s, &g, first, &NeuralConnect::default())?;
 /// println!("{} runs, connected: {}", c.runs, c.connected);
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```

@@ -21,24 +21,26 @@ pub use cnrrt_predict as predict;
 
 #[cfg(feature = "neural")]
 mod connect;
-#[cfg(feature = "neural")]
-mod guided;
 pub mod models;
 pub mod picture;
+mod plan;
 mod planners;
+mod prepared;
 mod profile;
+mod region;
+#[cfg(feature = "neural")]
+pub use cnrrt_predict::noise::Noise;
+#[cfg(feature = "neural")]
+pub use cnrrt_predict::{FramePolicy, MaskKind, Prediction, Predictor};
 #[cfg(feature = "neural")]
 pub use connect::{Connected, NeuralConnect, neural_connect};
 #[cfg(feature = "neural")]
-pub use guided::{
-    DEFAULT_CORNER_RADIUS, FramePolicy, GuidedOptions, MaskKind, Noise, Prediction, Predictor,
-    connect_for, dilate_mask, load_predictor, plan_guided, plan_with_prediction,
-    predict as predict_regions, predict_for, region_of,
-};
-pub use planners::{
-    PlanError, PlannerKind, Query, RescueRegion, SamplerOptions, plan, plan_with_options,
-};
+pub use models::load_predictor;
+pub use plan::{Guidance, Plan, PlanOptions};
+pub use planners::{PlanError, PlannerKind, Region, RescueRegion, SamplerOptions};
+pub use prepared::{PreparedMap, Query};
 pub use profile::{PracticalSettings, Profile, REFERENCE_DIAGONAL};
+pub use region::{DEFAULT_CORNER_RADIUS, dilate_mask};
 
 /// The README's Rust examples, compiled and run as doctests so the README stays true.
 #[cfg(doctest)]

@@ -53,3 +53,15 @@ pub fn find_model(explicit: Option<&Path>) -> Result<PathBuf, crate::PlanError> 
         None => Err(crate::PlanError::ModelNotFound(places)),
     }
 }
+
+#[cfg(feature = "neural")]
+/// Loads the model found by [`crate::models::find_model`] (`explicit` overrides the lookup).
+///
+/// ```no_run
+/// let predictor = cnrrt::load_predictor(None)?;
+/// # Ok::<(), cnrrt::PlanError>(())
+/// ```
+pub fn load_predictor(explicit: Option<&Path>) -> Result<crate::Predictor, crate::PlanError> {
+    let path = crate::models::find_model(explicit)?;
+    Ok(crate::Predictor::load(path)?)
+}

@@ -290,57 +290,54 @@ impl<'a> Picture<'a> {
     }
 }
 
-fn escape(s: &str) -> String {
-    s.replace('&', "&amp;")
+/// `text` made safe as SVG (XML) text content: `&`, `<` and `>` become entities. Not for
+/// attribute values (quotes are kept).
+///
+/// ```
+/// assert_eq!(cnrrt::picture::escape("a < b & c"), "a &lt; b &amp; c");
+/// ```
+pub fn escape(text: &str) -> String {
+    text.replace('&', "&amp;")
         .replace('<', "&lt;")
         .replace('>', "&gt;")
 }
 
-/// The picture of one plan: obstacles, margin, every convex corner, the tree and the path;
-/// for a learned planner its predicted region `mask`, and for Convex-Neural RRT* also the
-/// predicted corners and the hull they span with start and goal.
+/// The picture of one plan on its map: obstacles, margin, every convex corner, the tree and
+/// the path; for a learned planner the region it followed, and for Convex-Neural RRT* also
+/// the predicted corners and the hull they span with start and goal — all taken from the
+/// [`Plan`](crate::Plan), never computed again.
 ///
 /// ```
-/// use cnrrt::{plan, picture::plan_picture, PlannerKind, Query};
-/// use cnrrt::{core::Point, grid::OccupancyGrid};
+/// use cnrrt::{picture::plan_picture, Guidance, PlanOptions, PlannerKind};
+/// use cnrrt::{PreparedMap, Query, grid::OccupancyGrid};
 /// let raw = OccupancyGrid::from_fn(40, 30, |r, c| (15..25).contains(&c) && r < 20).unwrap();
-/// let q = Query::new(raw, 1.0, Point::new(3.0, 3.0), Point::new(36.0, 3.0)).unwrap();
-/// let mut config = PlannerKind::RrtStar.paper_config();
-/// config.record_tree = true;
-/// let s = plan(PlannerKind::RrtStar, &q, None, &config, 1).unwrap();
-/// let svg = plan_picture(PlannerKind::RrtStar, &q, None, &s).to_svg();
-/// assert!(svg.contains("rrt-star"));
+/// let map = PreparedMap::new(raw, 1.0).unwrap();
+/// let options = PlanOptions { record_tree: true, ..PlanOptions::paper(1) };
+/// let query = Query::from_xy([3.0, 3.0], [36.0, 3.0]);
+/// let plan = map.plan(PlannerKind::RrtStar, &query, Guidance::None, &options).unwrap();
+/// let svg = plan_picture(&map, &plan).to_svg();
+/// assert!(svg.contains("rrt-star") && svg.contains("<polyline"));
 /// ```
-pub fn plan_picture<'a>(
-    planner: crate::PlannerKind,
-    query: &'a crate::Query,
-    mask: Option<&'a Mask>,
-    solution: &'a crate::core::Solution,
-) -> Picture<'a> {
-    let corners = crate::corners::convex_corners(&query.planning);
+pub fn plan_picture<'a>(map: &'a crate::PreparedMap, plan: &'a crate::Plan) -> Picture<'a> {
+    let solution = &plan.solution;
     let outcome = if solution.is_success() {
         format!("length {:.1}", solution.length)
     } else {
         "no path".to_string()
     };
-    let mut picture = Picture::new(&query.raw, &query.planning)
-        .corners(corners.iter().map(|c| c.point()).collect())
+    let mut picture = Picture::new(map.raw(), map.planning())
+        .corners(map.corners().iter().map(|c| c.point()).collect())
         .tree(&solution.tree)
         .path(&solution.path)
-        .endpoints(query.problem.start, query.problem.goal)
-        .title(format!("{planner}: {outcome}"));
-    if let Some(m) = mask {
+        .endpoints(plan.problem.start, plan.problem.goal)
+        .title(format!("{}: {outcome}", plan.planner));
+    if let Some(m) = &plan.mask {
         picture = picture.mask(m);
-        if planner == crate::PlannerKind::ConvexNeuralRrtStar {
-            let parts = crate::corners::partition_corners(
-                &corners,
-                |c| m.get(c.row, c.col) == Some(true),
-                &query.problem,
-            );
-            picture = picture
-                .predicted(parts.predicted)
-                .hull(parts.hull.vertices().to_vec());
-        }
+    }
+    if let Some(parts) = &plan.partition {
+        picture = picture
+            .predicted(parts.predicted.clone())
+            .hull(parts.hull.vertices().to_vec());
     }
     picture
 }

@@ -1,15 +1,9 @@
-//! One call from a map to a path: pick a planner by name, give it the query (and, for the
-//! learned planners, a predicted region), get the common [`Solution`].
-use crate::core::{
-    ConfigError, ConvexHybrid, CornerSets, Informed, Jitter, Mixture, Neural, NeuralInformed,
-    Point, Problem, ProblemError, Rescue, RrtStar, RrtStarConfig, Sampler, Solution, Uniform,
-    Validity,
-};
-use crate::corners::{CornerPartition, convex_corners, partition_corners};
-use crate::grid::{GridError, Mask, OccupancyGrid};
+//! The planners by name, the region each follows, the sampling probabilities, and the errors
+//! of a plan call.
+use crate::core::{ConfigError, ProblemError, RrtStarConfig};
+use crate::grid::GridError;
 use std::fmt;
 use std::str::FromStr;
-use std::time::Instant;
 
 /// The planners of the paper (and Informed RRT*), by their names in docs/conventions.md
 /// ("The command-line contract").
@@ -52,14 +46,22 @@ impl PlannerKind {
         }
     }
 
-    /// Whether the planner needs a predicted region.
-    pub fn needs_prediction(self) -> bool {
-        matches!(
-            self,
-            PlannerKind::NeuralRrtStar
-                | PlannerKind::NeuralInformedRrtStar
-                | PlannerKind::ConvexNeuralRrtStar
-        )
+    /// The predicted region the planner follows: the path region for Neural and Neural
+    /// Informed RRT*, the waypoint region for Convex-Neural RRT*, none for the others (the
+    /// one place this is recorded).
+    ///
+    /// ```
+    /// use cnrrt::{PlannerKind, Region};
+    /// assert_eq!(PlannerKind::ConvexNeuralRrtStar.region(), Some(Region::Waypoint));
+    /// assert_eq!(PlannerKind::NeuralRrtStar.region(), Some(Region::Path));
+    /// assert_eq!(PlannerKind::LtaStar.region(), None);
+    /// ```
+    pub fn region(self) -> Option<Region> {
+        match self {
+            PlannerKind::NeuralRrtStar | PlannerKind::NeuralInformedRrtStar => Some(Region::Path),
+            PlannerKind::ConvexNeuralRrtStar => Some(Region::Waypoint),
+            PlannerKind::RrtStar | PlannerKind::InformedRrtStar | PlannerKind::LtaStar => None,
+        }
     }
 
     /// The RRT* settings the paper uses for this planner (§4.1): [`RrtStarConfig::paper`],
@@ -68,6 +70,26 @@ impl PlannerKind {
         match self {
             PlannerKind::ConvexNeuralRrtStar => RrtStarConfig::paper_convex_neural(),
             _ => RrtStarConfig::paper(),
+        }
+    }
+}
+
+/// A predicted region: the two output channels of the guidance model, and the two masks the
+/// dataset labels (docs/dataset.md).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Region {
+    /// Where the shortest path bends: the waypoint region (Convex-Neural RRT*).
+    Waypoint,
+    /// Where the shortest path runs: the path region (Neural and Neural Informed RRT*).
+    Path,
+}
+
+#[cfg(feature = "neural")]
+impl From<Region> for cnrrt_predict::MaskKind {
+    fn from(region: Region) -> Self {
+        match region {
+            Region::Waypoint => cnrrt_predict::MaskKind::Waypoint,
+            Region::Path => cnrrt_predict::MaskKind::Path,
         }
     }
 }
@@ -89,7 +111,7 @@ impl FromStr for PlannerKind {
 }
 
 /// Why a query could not be planned (an unreachable goal is not an error: it is a
-/// [`Solution`] without a path).
+/// [`Solution`](crate::core::Solution) without a path).
 #[derive(Debug, Clone, thiserror::Error)]
 #[non_exhaustive]
 pub enum PlanError {
@@ -152,93 +174,6 @@ impl From<cnrrt_predict::PredictError> for PlanError {
     }
 }
 
-/// A planning query on a grid: the raw map, its planning grid (inflated by the margin) and
-/// the start and goal, checked.
-///
-/// ```
-/// use cnrrt::{Query, grid::OccupancyGrid, core::Point};
-/// let raw = OccupancyGrid::from_ascii("......\n..##..\n......").unwrap();
-/// let q = Query::new(raw, 0.0, Point::new(0.0, 1.0), Point::new(5.0, 1.0)).unwrap();
-/// assert_eq!(q.problem.start, Point::new(0.0, 1.0));
-/// assert!(Query::new(q.raw.clone(), 0.0, Point::new(2.0, 1.0), Point::new(5.0, 1.0)).is_err());
-/// ```
-#[derive(Clone, Debug, PartialEq)]
-pub struct Query {
-    /// The map as loaded.
-    pub raw: OccupancyGrid,
-    /// `raw` inflated by `margin`: the grid every planner checks against.
-    pub planning: OccupancyGrid,
-    /// Safety margin `r_c` in cells.
-    pub margin: f64,
-    /// Start, goal and bounds.
-    pub problem: Problem,
-}
-
-impl Query {
-    /// Inflates `raw` by `margin` and checks that start and goal are valid on the result.
-    pub fn new(
-        raw: OccupancyGrid,
-        margin: f64,
-        start: Point,
-        goal: Point,
-    ) -> Result<Self, PlanError> {
-        let planning = raw.inflate(margin)?;
-        let problem = Problem::new(start, goal, planning.bounds())?;
-        problem.check_valid(&raw)?;
-        // Free on the map but not on the planning grid: say it is the margin.
-        for (which, p) in [("start", start), ("goal", goal)] {
-            if !planning.is_valid_point(&p) {
-                return Err(ProblemError::InMargin {
-                    which,
-                    point: [p.x, p.y],
-                    margin,
-                }
-                .into());
-            }
-        }
-        Ok(Self {
-            raw,
-            planning,
-            margin,
-            problem,
-        })
-    }
-}
-
-/// Plans `query` with planner `kind`, settings `config`, and the stream of `seed`.
-///
-/// The learned planners take the predicted region `prediction` (the path-region mask for
-/// Neural and Neural Informed RRT*, the waypoint-region mask for Convex-Neural RRT*); the
-/// others ignore it. The returned [`Solution::elapsed`] covers the whole query after the map
-/// is loaded and inflated: corner extraction, partition and sampler construction included.
-///
-/// ```
-/// use cnrrt::{plan, PlannerKind, Query, grid::OccupancyGrid, core::Point};
-/// let raw = OccupancyGrid::from_fn(60, 40, |r, c| (25..35).contains(&c) && r < 30).unwrap();
-/// let q = Query::new(raw, 1.0, Point::new(5.0, 5.0), Point::new(55.0, 5.0)).unwrap();
-/// let config = PlannerKind::RrtStar.paper_config();
-/// let s = plan(PlannerKind::RrtStar, &q, None, &config, 1).unwrap();
-/// assert!(s.is_success());
-/// assert!(q.planning.is_valid_path(&s.path));
-/// # use cnrrt::core::Validity;
-/// ```
-pub fn plan(
-    kind: PlannerKind,
-    query: &Query,
-    prediction: Option<&Mask>,
-    config: &RrtStarConfig,
-    seed: u64,
-) -> Result<Solution, PlanError> {
-    plan_with_options(
-        kind,
-        query,
-        prediction,
-        &SamplerOptions::default(),
-        config,
-        seed,
-    )
-}
-
 /// The sampling probabilities of the learned planners (paper §4.1 and §4.3).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SamplerOptions {
@@ -278,8 +213,8 @@ pub enum RescueRegion {
     #[default]
     Uniform,
     /// Neural RRT*'s sampler (`neural_alpha` from the region, the rest uniform) on the
-    /// predicted path region: [`crate::plan_with_prediction`] takes the model's path channel,
-    /// which the same inference already computed; [`plan_with_options`] takes the mask given.
+    /// predicted path region: a prediction's path channel (which the same inference already
+    /// computed), or the mask given ([`crate::Guidance::Mask`]).
     PathRegion,
 }
 
@@ -342,135 +277,4 @@ impl SamplerOptions {
         }
         Ok(())
     }
-}
-
-/// [`plan`] with other sampling probabilities (the sensitivity study of paper §4.3). A
-/// probability outside `[0, 1]` is a [`PlanError::Config`].
-///
-/// ```
-/// use cnrrt::{plan_with_options, PlannerKind, Query, SamplerOptions};
-/// use cnrrt::{core::Point, grid::{Mask, OccupancyGrid}};
-/// let raw = OccupancyGrid::from_fn(60, 40, |r, c| (25..35).contains(&c) && r < 30).unwrap();
-/// let q = Query::new(raw, 1.0, Point::new(5.0, 5.0), Point::new(55.0, 5.0)).unwrap();
-/// let mask = Mask::from_fn(60, 40, |r, c| r >= 30 && (20..40).contains(&c)).unwrap();
-/// let kind = PlannerKind::ConvexNeuralRrtStar;
-/// let options = SamplerOptions { alpha_explore: 0.1, alpha_pred: 0.9, ..SamplerOptions::default() };
-/// assert!(plan_with_options(kind, &q, Some(&mask), &options, &kind.paper_config(), 2).unwrap().is_success());
-/// let bad = SamplerOptions { alpha_pred: 1.5, ..options };
-/// assert!(plan_with_options(kind, &q, Some(&mask), &bad, &kind.paper_config(), 2).is_err());
-/// ```
-pub fn plan_with_options(
-    kind: PlannerKind,
-    query: &Query,
-    prediction: Option<&Mask>,
-    options: &SamplerOptions,
-    config: &RrtStarConfig,
-    seed: u64,
-) -> Result<Solution, PlanError> {
-    plan_inner(
-        kind,
-        query,
-        prediction,
-        None,
-        options,
-        config,
-        seed,
-        &|parts| Ok(parts),
-    )
-}
-
-/// Turns the partition made from the predicted mask into the one the sampler uses (the
-/// identity, or the noise of the robustness experiment).
-pub(crate) type Perturb<'a> = dyn Fn(CornerPartition) -> Result<CornerPartition, PlanError> + 'a;
-
-/// `path_region` is what [`RescueRegion::PathRegion`] samples; without one, `prediction`.
-#[allow(clippy::too_many_arguments)]
-pub(crate) fn plan_inner(
-    kind: PlannerKind,
-    query: &Query,
-    prediction: Option<&Mask>,
-    path_region: Option<&Mask>,
-    options: &SamplerOptions,
-    config: &RrtStarConfig,
-    seed: u64,
-    perturb: &Perturb<'_>,
-) -> Result<Solution, PlanError> {
-    let started = Instant::now();
-    options.validate()?;
-    let planner = RrtStar::new(config.clone())?;
-    let grid = &query.planning;
-    let predicted_points = |mask: &Mask| -> Result<Vec<Point>, PlanError> {
-        if !mask.fits(grid) {
-            return Err(PlanError::MaskSize {
-                mask_width: mask.width(),
-                mask_height: mask.height(),
-                width: grid.width(),
-                height: grid.height(),
-            });
-        }
-        // Only free cells are useful targets.
-        Ok(mask
-            .cells()
-            .filter(|&(r, c)| grid.get(r, c) == Some(false))
-            .map(|(r, c)| OccupancyGrid::cell_center(r, c))
-            .collect())
-    };
-    let mut solution = match kind {
-        PlannerKind::RrtStar => planner.plan(&query.problem, grid, &Uniform, seed)?,
-        PlannerKind::InformedRrtStar => planner.plan(&query.problem, grid, &Informed, seed)?,
-        PlannerKind::NeuralRrtStar => {
-            let sampler = Neural::new(
-                predicted_points(prediction.ok_or(PlanError::MissingPrediction(kind))?)?,
-                options.neural_alpha,
-            )?;
-            planner.plan(&query.problem, grid, &sampler, seed)?
-        }
-        PlannerKind::NeuralInformedRrtStar => {
-            let sampler = NeuralInformed::new(
-                predicted_points(prediction.ok_or(PlanError::MissingPrediction(kind))?)?,
-                options.neural_alpha,
-            )?;
-            planner.plan(&query.problem, grid, &sampler, seed)?
-        }
-        PlannerKind::ConvexNeuralRrtStar => {
-            let mask = prediction.ok_or(PlanError::MissingPrediction(kind))?;
-            predicted_points(mask)?; // size check
-            let corners = convex_corners(grid);
-            let parts = partition_corners(
-                &corners,
-                |c| mask.get(c.row, c.col) == Some(true),
-                &query.problem,
-            );
-            let hybrid = ConvexHybrid::new(
-                CornerSets::from(perturb(parts)?),
-                options.alpha_explore,
-                options.alpha_pred,
-            )?;
-            // The paper's sampler is used bare, so its random stream (and every paper
-            // figure) is unchanged when the practical ingredients are off.
-            let mut sampler: Box<dyn Sampler + '_> = Box::new(hybrid);
-            if options.corner_jitter > 0.0 {
-                sampler = Box::new(Jitter::new(sampler, options.corner_jitter)?);
-            }
-            if options.uniform_share > 0.0 {
-                sampler = Box::new(Mixture::new(Uniform, sampler, options.uniform_share)?);
-            }
-            match (options.rescue_after, options.rescue_region) {
-                (Some(after), RescueRegion::Uniform) => {
-                    let rescued = Rescue::new(sampler, Uniform, after, options.rescue_share)?;
-                    planner.plan(&query.problem, grid, &rescued, seed)?
-                }
-                (Some(after), RescueRegion::PathRegion) => {
-                    let region = path_region.unwrap_or(mask);
-                    let fallback = Neural::new(predicted_points(region)?, options.neural_alpha)?;
-                    let rescued = Rescue::new(sampler, fallback, after, options.rescue_share)?;
-                    planner.plan(&query.problem, grid, &rescued, seed)?
-                }
-                (None, _) => planner.plan(&query.problem, grid, &sampler, seed)?,
-            }
-        }
-        PlannerKind::LtaStar => cnrrt_lta::lta_star(grid, &query.problem)?.solution,
-    };
-    solution.elapsed = started.elapsed();
-    Ok(solution)
 }

@@ -15,14 +15,14 @@ use std::str::FromStr;
 ///   ("Practical profile"). It is still sampling: it never calls LTA* or a graph search.
 ///
 /// ```
-/// use cnrrt::{PlannerKind, Profile, Query, grid::OccupancyGrid, core::Point};
+/// use cnrrt::{PlannerKind, PreparedMap, Profile, Query, grid::OccupancyGrid};
 /// assert_eq!(Profile::default(), Profile::Practical);
 /// assert_eq!("paper".parse::<Profile>().unwrap(), Profile::Paper);
-/// let raw = OccupancyGrid::new(224, 224).unwrap();
-/// let q = Query::new(raw, 2.0, Point::new(5.0, 5.0), Point::new(200.0, 200.0)).unwrap();
+/// let map = PreparedMap::new(OccupancyGrid::new(224, 224).unwrap(), 2.0).unwrap();
+/// let problem = map.problem(&Query::from_xy([5.0, 5.0], [200.0, 200.0])).unwrap();
 /// let kind = PlannerKind::ConvexNeuralRrtStar;
-/// assert_eq!(Profile::Paper.config(kind, &q.problem), kind.paper_config());
-/// assert!(Profile::Practical.config(kind, &q.problem).tighten);
+/// assert_eq!(Profile::Paper.config(kind, &problem), kind.paper_config());
+/// assert!(Profile::Practical.config(kind, &problem).tighten);
 /// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum Profile {

@@ -3,9 +3,11 @@
 //! unreachable goal is a `Solution` without a path within the budget for every planner.
 //! (Map files: `crates/cnrrt-grid/tests/io.rs`; the same list through the binary:
 //! `crates/cnrrt-cli/tests/bad_input.rs`.)
+use cnrrt::Query;
 use cnrrt::core::{ConfigError, Point, ProblemError};
+use cnrrt::core::{Problem, RrtStarConfig, Solution};
 use cnrrt::grid::{GridError, Mask, OccupancyGrid, io};
-use cnrrt::{PlanError, PlannerKind, Query, SamplerOptions, plan, plan_with_options};
+use cnrrt::{Guidance, PlanError, PlanOptions, PlannerKind, PreparedMap, SamplerOptions};
 
 /// 40×20, a wall at column 20, a 3×3 block at rows 2..5, columns 5..8.
 fn split() -> OccupancyGrid {
@@ -19,13 +21,31 @@ fn band() -> Mask {
     Mask::from_fn(40, 20, |r, _| r == 10).unwrap()
 }
 
-fn query(start: (f64, f64), goal: (f64, f64)) -> Result<Query, PlanError> {
-    Query::new(
-        split(),
-        1.0,
-        Point::new(start.0, start.1),
-        Point::new(goal.0, goal.1),
-    )
+fn query(start: (f64, f64), goal: (f64, f64)) -> Query {
+    Query::new(Point::new(start.0, start.1), Point::new(goal.0, goal.1))
+}
+
+/// `query` checked on `split()` with margin 1.
+fn problem(start: (f64, f64), goal: (f64, f64)) -> Result<Problem, PlanError> {
+    PreparedMap::new(split(), 1.0)?.problem(&query(start, goal))
+}
+
+/// Plans on `map` with the paper's profile, `config` and `sampler`, guided by `mask`.
+fn run(
+    map: &PreparedMap,
+    kind: PlannerKind,
+    q: &Query,
+    mask: &Mask,
+    config: &RrtStarConfig,
+    sampler: &SamplerOptions,
+    seed: u64,
+) -> Result<Solution, PlanError> {
+    let options = PlanOptions {
+        config: Some(config.clone()),
+        sampler: Some(*sampler),
+        ..PlanOptions::paper(seed)
+    };
+    Ok(map.plan(kind, q, Guidance::Mask(mask), &options)?.solution)
 }
 
 #[track_caller]
@@ -43,11 +63,11 @@ fn message(e: PlanError, needles: &[&str]) {
 #[test]
 fn bad_problems_are_typed_errors() {
     let bounds = |e| matches!(e, PlanError::Problem(ProblemError::OutOfBounds { .. }));
-    assert!(bounds(query((-1.0, 10.0), (36.0, 10.0)).unwrap_err()));
-    assert!(bounds(query((3.0, 10.0), (40.0, 10.0)).unwrap_err()));
-    assert!(bounds(query((3.0, 10.0), (36.0, -0.6)).unwrap_err()));
+    assert!(bounds(problem((-1.0, 10.0), (36.0, 10.0)).unwrap_err()));
+    assert!(bounds(problem((3.0, 10.0), (40.0, 10.0)).unwrap_err()));
+    assert!(bounds(problem((3.0, 10.0), (36.0, -0.6)).unwrap_err()));
     for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
-        let e = query((bad, 10.0), (36.0, 10.0)).unwrap_err();
+        let e = problem((bad, 10.0), (36.0, 10.0)).unwrap_err();
         assert!(
             matches!(
                 e,
@@ -55,25 +75,25 @@ fn bad_problems_are_typed_errors() {
             ),
             "{e}"
         );
-        let e = query((3.0, 10.0), (36.0, bad)).unwrap_err();
+        let e = problem((3.0, 10.0), (36.0, bad)).unwrap_err();
         assert!(matches!(
             e,
             PlanError::Problem(ProblemError::NonFinite { which: "goal", .. })
         ));
     }
-    let e = query((6.0, 3.0), (36.0, 10.0)).unwrap_err();
+    let e = problem((6.0, 3.0), (36.0, 10.0)).unwrap_err();
     assert!(matches!(
         e,
         PlanError::Problem(ProblemError::InCollision { which: "start", .. })
     ));
     message(e, &["start", "occupied"]);
-    let e = query((4.0, 3.0), (36.0, 10.0)).unwrap_err();
+    let e = problem((4.0, 3.0), (36.0, 10.0)).unwrap_err();
     assert!(matches!(
         e,
         PlanError::Problem(ProblemError::InMargin { which: "start", margin, .. }) if margin == 1.0
     ));
     message(e, &["start", "safety margin"]);
-    let e = query((3.0, 10.0), (20.0, 10.0)).unwrap_err();
+    let e = problem((3.0, 10.0), (20.0, 10.0)).unwrap_err();
     assert!(matches!(
         e,
         PlanError::Problem(ProblemError::InCollision { which: "goal", .. })
@@ -83,14 +103,15 @@ fn bad_problems_are_typed_errors() {
 #[test]
 fn bad_margins_are_typed_errors_and_a_huge_one_swallows_the_start() {
     for bad in [-1.0, f64::NAN, f64::INFINITY] {
-        let e = Query::new(split(), bad, Point::new(3.0, 10.0), Point::new(16.0, 10.0));
+        let e = PreparedMap::new(split(), bad);
         assert!(
             matches!(e, Err(PlanError::Grid(GridError::InvalidMargin { .. }))),
             "{e:?}"
         );
         message(e.unwrap_err(), &["safety margin"]);
     }
-    let e = Query::new(split(), 1e9, Point::new(3.0, 10.0), Point::new(16.0, 10.0)).unwrap_err();
+    let huge = PreparedMap::new(split(), 1e9).unwrap();
+    let e = huge.problem(&query((3.0, 10.0), (16.0, 10.0))).unwrap_err();
     assert!(
         matches!(e, PlanError::Problem(ProblemError::InMargin { .. })),
         "{e}"
@@ -99,11 +120,12 @@ fn bad_margins_are_typed_errors_and_a_huge_one_swallows_the_start() {
 
 #[test]
 fn bad_settings_are_typed_errors_for_every_planner() {
-    let q = query((3.0, 10.0), (16.0, 10.0)).unwrap();
+    let map = PreparedMap::new(split(), 1.0).unwrap();
+    let q = query((3.0, 10.0), (16.0, 10.0));
     let mask = band();
     for kind in PlannerKind::ALL {
-        let run = |config: &cnrrt::core::RrtStarConfig, options: &SamplerOptions| {
-            plan_with_options(kind, &q, Some(&mask), options, config, 0)
+        let run = |config: &RrtStarConfig, options: &SamplerOptions| {
+            run(&map, kind, &q, &mask, config, options, 0)
         };
         let paper = kind.paper_config();
         let defaults = SamplerOptions::default();
@@ -177,31 +199,33 @@ fn bad_settings_are_typed_errors_for_every_planner() {
         }
     }
     let small = Mask::from_fn(4, 4, |_, _| true).unwrap();
-    let e = plan(
-        PlannerKind::NeuralRrtStar,
-        &q,
-        Some(&small),
-        &PlannerKind::NeuralRrtStar.paper_config(),
-        0,
-    )
-    .unwrap_err();
+    let e = map
+        .plan(
+            PlannerKind::NeuralRrtStar,
+            &q,
+            Guidance::Mask(&small),
+            &PlanOptions::paper(0),
+        )
+        .unwrap_err();
     assert!(matches!(e, PlanError::MaskSize { .. }), "{e}");
 }
 
 #[test]
 fn start_equal_to_goal_and_an_unreachable_goal_are_clean_results_for_every_planner() {
     let mask = band();
-    let same = query((3.0, 10.0), (3.0, 10.0)).unwrap();
-    let cut = query((3.0, 10.0), (36.0, 10.0)).unwrap();
+    let map = PreparedMap::new(split(), 1.0).unwrap();
+    let same = query((3.0, 10.0), (3.0, 10.0));
+    let cut = query((3.0, 10.0), (36.0, 10.0));
+    let defaults = SamplerOptions::default();
     for kind in PlannerKind::ALL {
         let mut config = kind.paper_config();
         config.max_iterations = 300;
-        let s = plan(kind, &same, Some(&mask), &config, 1).unwrap();
+        let s = run(&map, kind, &same, &mask, &config, &defaults, 1).unwrap();
         assert!(s.is_success(), "{kind}");
         assert_eq!(s.length, 0.0, "{kind}");
-        assert_eq!(s.path.first(), Some(&same.problem.start));
-        assert_eq!(s.path.last(), Some(&same.problem.goal));
-        let s = plan(kind, &cut, Some(&mask), &config, 1).unwrap();
+        assert_eq!(s.path.first(), Some(&same.start));
+        assert_eq!(s.path.last(), Some(&same.goal));
+        let s = run(&map, kind, &cut, &mask, &config, &defaults, 1).unwrap();
         assert!(!s.is_success(), "{kind}: a path through a wall");
         assert!(s.path.is_empty(), "{kind}");
         assert!(s.iterations <= 300, "{kind}: {} iterations", s.iterations);
@@ -214,18 +238,16 @@ fn one_by_one_and_one_by_n_maps_plan() {
     let dot = io::parse_movingai_map(b"type octile\nheight 1\nwidth 1\nmap\n.\n").unwrap();
     for kind in PlannerKind::ALL {
         for (grid, goal) in [(&row, 8.0), (&dot, 0.0)] {
-            let q = Query::new(
-                grid.clone(),
-                0.0,
-                Point::new(0.0, 0.0),
-                Point::new(goal, 0.0),
-            )
-            .unwrap();
+            let map = PreparedMap::new(grid.clone(), 0.0).unwrap();
+            let q = Query::new(Point::new(0.0, 0.0), Point::new(goal, 0.0));
             let mask = Mask::from_fn(grid.width(), 1, |_, _| true).unwrap();
-            let s = plan(kind, &q, Some(&mask), &kind.paper_config(), 0).unwrap();
+            let s = map
+                .plan(kind, &q, Guidance::Mask(&mask), &PlanOptions::paper(0))
+                .unwrap()
+                .solution;
             assert!(s.is_success(), "{kind} on {}x1", grid.width());
             assert!(
-                cnrrt::grid::reference::is_valid_path_brute_force(&q.planning, &s.path),
+                cnrrt::grid::reference::is_valid_path_brute_force(map.planning(), &s.path),
                 "{kind}"
             );
             assert!(s.length >= goal, "{kind}: {}", s.length);

@@ -1,40 +1,23 @@
 //! The conformance harness: every RRT*-family planner on every fixture map, each run checked
 //! with tools independent of the planner (the validity rule of docs/conventions.md by brute
 //! force, the metrics recomputed, the trace's monotonicity, determinism).
+use cnrrt::Query;
 use cnrrt::core::{Point, Solution, path_length, path_smoothness};
-use cnrrt::corners::generate::Scenario;
-use cnrrt::grid::{Mask, OccupancyGrid, io, reference};
-use cnrrt::{PlannerKind, Query, plan};
+use cnrrt::grid::{Mask, OccupancyGrid, reference};
+use cnrrt::{Guidance, PlanOptions, PlannerKind, PreparedMap};
+
+mod common;
+use common::{Case, fixture_cases};
 use std::collections::VecDeque;
-use std::path::PathBuf;
 
-fn fixtures() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("fixtures/maps")
-}
-
-fn queries() -> Vec<(String, Query)> {
-    let text = std::fs::read_to_string(fixtures().join("scenarios.json")).unwrap();
-    let scenarios: Vec<Scenario> = serde_json::from_str(&text).unwrap();
-    scenarios
-        .iter()
-        .map(|s| {
-            let raw = io::load_map(fixtures().join(&s.map)).unwrap();
-            let (start, goal) = (
-                Point::new(s.start[0], s.start[1]),
-                Point::new(s.goal[0], s.goal[1]),
-            );
-            (
-                s.map.clone(),
-                Query::new(raw, s.margin, start, goal).unwrap(),
-            )
-        })
-        .collect()
+fn queries() -> Vec<(String, Case)> {
+    fixture_cases()
 }
 
 /// A stand-in prediction until the trained models exist: a band of radius 3 around a
 /// breadth-first grid path from start to goal (4-connected, so it follows free cells).
-fn band_mask(q: &Query) -> Mask {
-    let g = &q.planning;
+fn band_mask(q: &Case) -> Mask {
+    let g = q.map.planning();
     let (w, h) = (g.width(), g.height());
     let cell = |p: &Point| (p.y as usize, p.x as usize);
     let (s, t) = (cell(&q.problem.start), cell(&q.problem.goal));
@@ -72,7 +55,7 @@ fn band_mask(q: &Query) -> Mask {
     .unwrap()
 }
 
-fn check(name: &str, q: &Query, s: &Solution) {
+fn check(name: &str, q: &Case, s: &Solution) {
     assert_eq!(s.cost_trace.len(), s.iterations, "{name}");
     assert!(
         s.cost_trace.windows(2).all(|w| w[1] <= w[0]),
@@ -86,7 +69,7 @@ fn check(name: &str, q: &Query, s: &Solution) {
     assert_eq!(p.first(), Some(&q.problem.start), "{name}: first point");
     assert_eq!(p.last(), Some(&q.problem.goal), "{name}: last point");
     assert!(
-        reference::is_valid_path_brute_force(&q.planning, p),
+        reference::is_valid_path_brute_force(q.map.planning(), p),
         "{name}: invalid segment"
     );
     assert_eq!(s.length, path_length(p), "{name}");
@@ -114,11 +97,10 @@ fn every_planner_on_every_fixture_map_obeys_the_contract() {
     for (map, q) in &queries {
         let mask = band_mask(q);
         for (k, kind) in kinds.into_iter().enumerate() {
-            let config = kind.paper_config();
             let name = format!("{kind} on {map}");
-            let a = plan(kind, q, Some(&mask), &config, 11).unwrap();
+            let a = q.paper(kind, Some(&mask), 11);
             check(&name, q, &a);
-            let b = plan(kind, q, Some(&mask), &config, 11).unwrap();
+            let b = q.paper(kind, Some(&mask), 11);
             assert_eq!(a.path, b.path, "{name}: same seed, different path");
             assert_eq!(a.cost_trace, b.cost_trace, "{name}");
             solved[k] += usize::from(a.is_success());
@@ -140,21 +122,14 @@ fn every_planner_on_every_fixture_map_obeys_the_contract() {
 #[test]
 fn lta_star_through_the_facade_is_valid_and_bends_only_at_corners() {
     for (map, q) in queries() {
-        let s = plan(
-            PlannerKind::LtaStar,
-            &q,
-            None,
-            &PlannerKind::LtaStar.paper_config(),
-            0,
-        )
-        .unwrap();
+        let s = q.paper(PlannerKind::LtaStar, None, 0);
         assert!(s.is_success(), "{map}");
         let mut as_traced = s.clone();
         as_traced.cost_trace = vec![s.length; s.iterations.max(1)];
         as_traced.iterations = as_traced.cost_trace.len();
         check(&format!("lta-star on {map}"), &q, &as_traced);
         // Every intermediate waypoint is a convex corner of the planning grid.
-        let corners = cnrrt::corners::convex_corners(&q.planning);
+        let corners = cnrrt::corners::convex_corners(q.map.planning());
         for w in &s.path[1..s.path.len() - 1] {
             assert!(corners.iter().any(|c| c.point() == *w), "{map}: {w:?}");
         }
@@ -164,18 +139,26 @@ fn lta_star_through_the_facade_is_valid_and_bends_only_at_corners() {
 #[test]
 fn learned_planners_without_a_prediction_are_typed_errors() {
     let (_, q) = queries().remove(0);
-    let config = PlannerKind::NeuralRrtStar.paper_config();
-    let err = plan(PlannerKind::NeuralRrtStar, &q, None, &config, 1).unwrap_err();
+    let options = PlanOptions::paper(1);
+    let err = (q.map)
+        .plan(
+            PlannerKind::NeuralRrtStar,
+            &q.query,
+            Guidance::None,
+            &options,
+        )
+        .unwrap_err();
     assert!(err.to_string().contains("predicted region"), "{err}");
     let small = Mask::from_fn(10, 10, |_, _| true).unwrap();
-    let err = plan(
-        PlannerKind::ConvexNeuralRrtStar,
-        &q,
-        Some(&small),
-        &config,
-        1,
-    )
-    .unwrap_err();
+    let guidance = Guidance::Mask(&small);
+    let err = (q.map)
+        .plan(
+            PlannerKind::ConvexNeuralRrtStar,
+            &q.query,
+            guidance,
+            &options,
+        )
+        .unwrap_err();
     assert!(err.to_string().contains("10x10"), "{err}");
     assert!("rrt".parse::<PlannerKind>().is_err());
     let _ = OccupancyGrid::new(1, 1);
@@ -187,6 +170,7 @@ fn planners_are_send_and_sync_and_plan_identically_from_several_threads() {
     assert_send_sync::<cnrrt::core::RrtStar>();
     assert_send_sync::<cnrrt::core::ConvexHybrid>();
     assert_send_sync::<cnrrt::core::NeuralInformed>();
+    assert_send_sync::<PreparedMap>();
     assert_send_sync::<Query>();
     assert_send_sync::<Mask>();
     let (_, q) = queries().remove(12);
@@ -198,7 +182,7 @@ fn planners_are_send_and_sync_and_plan_identically_from_several_threads() {
     ];
     let alone: Vec<Vec<Point>> = kinds
         .iter()
-        .map(|&k| plan(k, &q, Some(&mask), &k.paper_config(), 5).unwrap().path)
+        .map(|&k| q.paper(k, Some(&mask), 5).path)
         .collect();
     std::thread::scope(|scope| {
         let handles: Vec<_> = (0..4)
@@ -206,7 +190,7 @@ fn planners_are_send_and_sync_and_plan_identically_from_several_threads() {
                 scope.spawn(|| {
                     kinds
                         .iter()
-                        .map(|&k| plan(k, &q, Some(&mask), &k.paper_config(), 5).unwrap().path)
+                        .map(|&k| q.paper(k, Some(&mask), 5).path)
                         .collect::<Vec<_>>()
                 })
             })
@@ -223,12 +207,12 @@ fn planners_are_send_and_sync_and_plan_identically_from_several_threads() {
 /// the same seed, leaves it.
 #[test]
 fn the_path_region_rescue_samples_the_region_it_is_given() {
-    use cnrrt::{RescueRegion, SamplerOptions, plan_with_options};
+    use cnrrt::{RescueRegion, SamplerOptions};
     let raw = OccupancyGrid::from_fn(80, 60, |r, c| {
         (20..60).contains(&c) && (10..25).contains(&r)
     })
     .unwrap();
-    let q = Query::new(raw, 1.0, Point::new(5.0, 40.0), Point::new(75.0, 40.0)).unwrap();
+    let q = Case::new(raw, 1.0, Point::new(5.0, 40.0), Point::new(75.0, 40.0));
     let band = Mask::from_fn(80, 60, |r, _| (38..43).contains(&r)).unwrap();
     let kind = PlannerKind::ConvexNeuralRrtStar;
     let mut config = kind.paper_config();
@@ -242,9 +226,22 @@ fn the_path_region_rescue_samples_the_region_it_is_given() {
             rescue_region: region,
             ..SamplerOptions::default()
         };
-        let s = plan_with_options(kind, &q, Some(&band), &options, &config, 3).unwrap();
+        let options = PlanOptions {
+            config: Some(config.clone()),
+            sampler: Some(options),
+            ..PlanOptions::paper(3)
+        };
+        let guidance = Guidance::Mask(&band);
+        let s = q
+            .map
+            .plan(kind, &q.query, guidance, &options)
+            .unwrap()
+            .solution;
         assert!(s.is_success());
-        assert!(reference::is_valid_path_brute_force(&q.planning, &s.path));
+        assert!(reference::is_valid_path_brute_force(
+            q.map.planning(),
+            &s.path
+        ));
         let ys: Vec<f64> = s.tree.iter().flat_map(|[a, b]| [a.y, b.y]).collect();
         (
             ys.iter().cloned().fold(f64::INFINITY, f64::min),

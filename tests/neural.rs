@@ -1,12 +1,14 @@
 //! The learned planners through the facade with the shipped model: every fixture problem,
 //! checked by the brute-force validity reference, plus the model lookup and the noise.
 #![cfg(feature = "neural")]
-use cnrrt::core::Point;
-use cnrrt::corners::generate::Scenario;
-use cnrrt::grid::{io, reference};
-use cnrrt::{GuidedOptions, Noise, PlanError, PlannerKind, Predictor, Query};
-use std::path::{Path, PathBuf};
+use cnrrt::core::{Point, Solution};
+use cnrrt::grid::reference;
+use cnrrt::{Guidance, Noise, PlanError, PlanOptions, PlannerKind, Prediction, Predictor};
+use std::path::Path;
 use std::sync::OnceLock;
+
+mod common;
+use common::{Case, fixture_cases};
 
 const LEARNED: [PlannerKind; 3] = [
     PlannerKind::NeuralRrtStar,
@@ -21,35 +23,34 @@ fn predictor() -> &'static Predictor {
     })
 }
 
-fn fixtures() -> Vec<(String, Query)> {
-    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("fixtures/maps");
-    let text = std::fs::read_to_string(dir.join("scenarios.json")).unwrap();
-    let scenarios: Vec<Scenario> = serde_json::from_str(&text).unwrap();
-    scenarios
-        .into_iter()
-        .map(|s| {
-            let raw = io::load_map(dir.join(&s.map)).unwrap();
-            let q = Query::new(
-                raw,
-                s.margin,
-                Point::new(s.start[0], s.start[1]),
-                Point::new(s.goal[0], s.goal[1]),
-            )
-            .unwrap();
-            (s.map, q)
-        })
-        .collect()
+fn fixtures() -> Vec<(String, Case)> {
+    fixture_cases()
+}
+
+/// The shipped model's prediction for `q`.
+fn predict(q: &Case) -> Prediction {
+    q.map.predict(predictor(), &q.query).unwrap()
+}
+
+/// `kind` on the paper profile with `options` (the profile's otherwise), guided by `prediction`.
+fn with_prediction(
+    q: &Case,
+    kind: PlannerKind,
+    prediction: &Prediction,
+    options: &PlanOptions,
+) -> Result<Solution, PlanError> {
+    Ok(q.map
+        .plan(kind, &q.query, Guidance::Prediction(prediction), options)?
+        .solution)
 }
 
 #[test]
 fn learned_planners_find_valid_paths_on_every_fixture() {
-    let options = GuidedOptions::default();
+    let options = PlanOptions::paper(0);
     for (name, q) in fixtures() {
-        let prediction = cnrrt::predict_regions(predictor(), &q).unwrap();
+        let prediction = predict(&q);
         for kind in LEARNED {
-            let config = kind.paper_config();
-            let s =
-                cnrrt::plan_with_prediction(kind, &q, &prediction, &options, &config, 0).unwrap();
+            let s = with_prediction(&q, kind, &prediction, &options).unwrap();
             if !s.is_success() {
                 // Success rates are the bench's business (docs/results); a failure must be clean.
                 assert!(
@@ -61,7 +62,7 @@ fn learned_planners_find_valid_paths_on_every_fixture() {
             assert_eq!(s.path.first(), Some(&q.problem.start));
             assert_eq!(s.path.last(), Some(&q.problem.goal));
             assert!(
-                reference::is_valid_path_brute_force(&q.planning, &s.path),
+                reference::is_valid_path_brute_force(q.planning(), &s.path),
                 "{kind} on {name}: invalid path"
             );
             let inference = s.inference.expect("learned planners report inference");
@@ -69,109 +70,100 @@ fn learned_planners_find_valid_paths_on_every_fixture() {
             let straight = q.problem.straight_line_distance();
             assert!(s.length >= straight - 1e-9);
             // Same seed, same path.
-            let again =
-                cnrrt::plan_with_prediction(kind, &q, &prediction, &options, &config, 0).unwrap();
+            let again = with_prediction(&q, kind, &prediction, &options).unwrap();
             assert_eq!(again.path, s.path);
         }
     }
 }
 
 #[test]
-fn plan_guided_times_the_inference_and_skips_it_for_classical_planners() {
+fn the_model_as_guidance_times_the_inference_and_is_skipped_by_classical_planners() {
     let (_, q) = fixtures().remove(12);
     let kind = PlannerKind::ConvexNeuralRrtStar;
-    let s = cnrrt::plan_guided(
-        kind,
-        &q,
-        predictor(),
-        &GuidedOptions::default(),
-        &kind.paper_config(),
-        1,
-    )
-    .unwrap();
+    let model = Guidance::Model(predictor());
+    let options = PlanOptions::paper(1);
+    let plan = q.map.plan(kind, &q.query, model, &options).unwrap();
+    let s = &plan.solution;
     assert!(
         s.inference
             .is_some_and(|d| d > std::time::Duration::ZERO && d <= s.elapsed)
     );
-    let r = cnrrt::plan_guided(
-        PlannerKind::RrtStar,
-        &q,
-        predictor(),
-        &GuidedOptions::default(),
-        &PlannerKind::RrtStar.paper_config(),
-        1,
-    )
-    .unwrap();
+    // What it planned with comes back: the model's prediction, its waypoint region and the
+    // corners that region selects.
+    let prediction = plan.prediction.as_ref().unwrap();
+    let region = prediction.mask(cnrrt::MaskKind::Waypoint, options.threshold);
+    assert_eq!(plan.mask.as_ref(), Some(&region));
+    let parts = plan.partition.as_ref().unwrap();
+    assert!(
+        parts
+            .predicted
+            .iter()
+            .all(|p| region.get(p.y as usize, p.x as usize) == Some(true))
+    );
+    // The same prediction given, the same plan.
+    let again = with_prediction(&q, kind, prediction, &options).unwrap();
+    assert_eq!(again.path, s.path);
+    let r = q.plan(PlannerKind::RrtStar, model, &options);
     assert!(r.inference.is_none());
-    let direct = cnrrt::plan(
-        PlannerKind::RrtStar,
-        &q,
-        None,
-        &PlannerKind::RrtStar.paper_config(),
-        1,
-    )
-    .unwrap();
+    let direct = q.paper(PlannerKind::RrtStar, None, 1);
     assert_eq!(r.path, direct.path);
 }
 
 #[test]
 fn noise_is_seeded_and_deleting_everything_leaves_a_working_planner() {
     let (_, q) = fixtures().remove(15);
-    let prediction = cnrrt::predict_regions(predictor(), &q).unwrap();
+    let prediction = predict(&q);
     let kind = PlannerKind::ConvexNeuralRrtStar;
-    let config = kind.paper_config();
-    let clean =
-        cnrrt::plan_with_prediction(kind, &q, &prediction, &GuidedOptions::default(), &config, 4)
-            .unwrap();
+    let clean = with_prediction(&q, kind, &prediction, &PlanOptions::paper(4)).unwrap();
     for noise in [
         Noise::Shift { sigma: 2.0 },
         Noise::Shift { sigma: 4.0 },
         Noise::Delete { fraction: 0.3 },
         Noise::Delete { fraction: 0.6 },
     ] {
-        let options = GuidedOptions {
+        let options = PlanOptions {
             noise,
-            ..GuidedOptions::default()
+            ..PlanOptions::paper(4)
         };
-        let a = cnrrt::plan_with_prediction(kind, &q, &prediction, &options, &config, 4).unwrap();
-        let b = cnrrt::plan_with_prediction(kind, &q, &prediction, &options, &config, 4).unwrap();
+        let a = with_prediction(&q, kind, &prediction, &options).unwrap();
+        let b = with_prediction(&q, kind, &prediction, &options).unwrap();
         assert_eq!(a.path, b.path, "{noise:?} is not seeded");
         if a.is_success() {
-            assert!(reference::is_valid_path_brute_force(&q.planning, &a.path));
+            assert!(reference::is_valid_path_brute_force(q.planning(), &a.path));
         }
     }
     // With every predicted corner deleted the sampler falls back to the other sets: a valid
     // path or a clean failure, and the rescue (uniform samples after 100 idle iterations)
     // then finds a path.
-    let none = GuidedOptions {
+    let none = PlanOptions {
         noise: Noise::Delete { fraction: 1.0 },
-        ..GuidedOptions::default()
+        ..PlanOptions::paper(4)
     };
-    let s = cnrrt::plan_with_prediction(kind, &q, &prediction, &none, &config, 4).unwrap();
+    let s = with_prediction(&q, kind, &prediction, &none).unwrap();
     assert!(if s.is_success() {
-        reference::is_valid_path_brute_force(&q.planning, &s.path)
+        reference::is_valid_path_brute_force(q.planning(), &s.path)
     } else {
         s.path.is_empty()
     });
-    let rescued = GuidedOptions {
-        sampler: cnrrt::SamplerOptions {
+    let rescued = PlanOptions {
+        sampler: Some(cnrrt::SamplerOptions {
             rescue_after: Some(100),
             rescue_share: 0.6,
             ..cnrrt::SamplerOptions::default()
-        },
-        ..none
+        }),
+        ..none.clone()
     };
-    let s = cnrrt::plan_with_prediction(kind, &q, &prediction, &rescued, &config, 4).unwrap();
-    assert!(s.is_success() && reference::is_valid_path_brute_force(&q.planning, &s.path));
+    let s = with_prediction(&q, kind, &prediction, &rescued).unwrap();
+    assert!(s.is_success() && reference::is_valid_path_brute_force(q.planning(), &s.path));
     assert!(
-        clean.path.is_empty() || reference::is_valid_path_brute_force(&q.planning, &clean.path)
+        clean.path.is_empty() || reference::is_valid_path_brute_force(q.planning(), &clean.path)
     );
-    let bad = GuidedOptions {
+    let bad = PlanOptions {
         noise: Noise::Delete { fraction: 2.0 },
-        ..GuidedOptions::default()
+        ..PlanOptions::paper(4)
     };
     assert!(matches!(
-        cnrrt::plan_with_prediction(kind, &q, &prediction, &bad, &config, 4),
+        with_prediction(&q, kind, &prediction, &bad),
         Err(PlanError::Noise(_))
     ));
 }
@@ -195,7 +187,9 @@ fn a_missing_model_says_where_it_looked() {
 fn a_learned_planner_without_a_prediction_is_a_clear_error() {
     let (_, q) = fixtures().remove(0);
     let kind = PlannerKind::NeuralRrtStar;
-    let e = cnrrt::plan(kind, &q, None, &kind.paper_config(), 0).unwrap_err();
+    let e = (q.map)
+        .plan(kind, &q.query, Guidance::None, &PlanOptions::paper(0))
+        .unwrap_err();
     assert!(matches!(
         e,
         PlanError::MissingPrediction(PlannerKind::NeuralRrtStar)
@@ -212,9 +206,9 @@ fn neural_connect_only_grows_the_region_and_joins_what_it_reports_joined() {
     let options = NeuralConnect::default();
     let mut extra_runs = 0;
     for (name, q) in fixtures() {
-        let first = cnrrt::predict_regions(predictor(), &q).unwrap();
+        let first = predict(&q);
         let (s, g) = (q.problem.start, q.problem.goal);
-        let c = neural_connect(predictor(), &q.planning, &s, &g, first.clone(), &options).unwrap();
+        let c = neural_connect(predictor(), q.planning(), &s, &g, first.clone(), &options).unwrap();
         assert!(
             (1..=options.runs).contains(&c.runs),
             "{name}: {} runs",
@@ -234,9 +228,9 @@ fn neural_connect_only_grows_the_region_and_joins_what_it_reports_joined() {
             "{name}"
         );
         if c.connected {
-            let (w, h) = (q.planning.width(), q.planning.height());
+            let (w, h) = (q.planning().width(), q.planning().height());
             let inside = |r: usize, col: usize| {
-                after.get(r, col) == Some(true) && q.planning.get(r, col) == Some(false)
+                after.get(r, col) == Some(true) && q.planning().get(r, col) == Some(false)
             };
             let close = |r: usize, col: usize, p: &Point| {
                 (col as f64 - p.x).hypot(r as f64 - p.y) <= options.reach

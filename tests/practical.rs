@@ -1,34 +1,22 @@
 //! The practical profile's ingredients, each checked against an independent reference: the
 //! brute-force validity rule, the LTA* optimum, and the paper profile it must leave alone.
 use cnrrt::core::{Point, path_length, reachable_prefix, shortcut_path, tighten_path};
-use cnrrt::corners::families::{Family, generate_family_map};
-use cnrrt::corners::generate::{Density, GeneratorOptions, generate_map};
+use cnrrt::grid::families::{Family, generate_family_map};
+use cnrrt::grid::generate::{Density, GeneratorOptions, generate_map};
 use cnrrt::grid::{Mask, OccupancyGrid, reference};
-use cnrrt::{PlannerKind, PracticalSettings, Profile, Query, plan, plan_with_options};
+use cnrrt::{PlannerKind, PracticalSettings, Profile};
 
-fn lta_length(q: &Query) -> f64 {
-    plan(
-        PlannerKind::LtaStar,
-        q,
-        None,
-        &PlannerKind::LtaStar.paper_config(),
-        0,
-    )
-    .unwrap()
-    .length
+mod common;
+use common::Case;
+
+fn lta_length(q: &Case) -> f64 {
+    q.optimum().length
 }
 
 /// The training label's shape: the LTA* waypoints grown by 6 cells (an oracle prediction).
-fn label(q: &Query) -> Mask {
-    let s = plan(
-        PlannerKind::LtaStar,
-        q,
-        None,
-        &PlannerKind::LtaStar.paper_config(),
-        0,
-    )
-    .unwrap();
-    let (w, h) = (q.planning.width(), q.planning.height());
+fn label(q: &Case) -> Mask {
+    let s = q.optimum();
+    let (w, h) = (q.planning().width(), q.planning().height());
     Mask::from_fn(w, h, |r, c| {
         s.path
             .iter()
@@ -37,11 +25,11 @@ fn label(q: &Query) -> Mask {
     .unwrap()
 }
 
-fn query_of(raw: OccupancyGrid, margin: f64, start: Point, goal: Point) -> Query {
-    Query::new(raw, margin, start, goal).unwrap()
+fn query_of(raw: OccupancyGrid, margin: f64, start: Point, goal: Point) -> Case {
+    Case::new(raw, margin, start, goal)
 }
 
-fn family_queries(family: Family, seeds: std::ops::Range<u64>) -> Vec<Query> {
+fn family_queries(family: Family, seeds: std::ops::Range<u64>) -> Vec<Case> {
     let opts = GeneratorOptions::default();
     seeds
         .map(|seed| {
@@ -99,17 +87,16 @@ fn tightening_keeps_paths_valid_and_never_longer() {
     for (i, density) in Density::ALL.into_iter().cycle().take(9).enumerate() {
         let m = generate_map(density, 80_000 + i as u64, &opts).unwrap();
         let q = query_of(m.raw, m.margin, m.start, m.goal);
-        let config = PlannerKind::RrtStar.paper_config();
-        let s = plan(PlannerKind::RrtStar, &q, None, &config, i as u64).unwrap();
+        let s = q.paper(PlannerKind::RrtStar, None, i as u64);
         if !s.is_success() {
             continue;
         }
-        let short = shortcut_path(&s.path, &q.planning);
-        let taut = tighten_path(&s.path, &q.planning, 12);
+        let short = shortcut_path(&s.path, q.planning());
+        let taut = tighten_path(&s.path, q.planning(), 12);
         for p in [&short, &taut] {
             assert_eq!(p.first(), s.path.first());
             assert_eq!(p.last(), s.path.last());
-            assert!(reference::is_valid_path_brute_force(&q.planning, p));
+            assert!(reference::is_valid_path_brute_force(q.planning(), p));
         }
         assert!(path_length(&short) <= s.length + 1e-9);
         assert!(path_length(&taut) <= path_length(&short) + 1e-9);
@@ -173,22 +160,11 @@ fn the_practical_profile_crosses_thin_walls_with_the_label_as_mask() {
         let optimum = lta_length(&q);
         for seed in 0..4 {
             runs += 1;
-            let under = |profile: Profile| {
-                let config = profile.config(kind, &q.problem);
-                plan_with_options(
-                    kind,
-                    &q,
-                    Some(&mask),
-                    &profile.sampler_options(),
-                    &config,
-                    seed,
-                )
-                .unwrap()
-            };
+            let under = |profile: Profile| q.with(profile, kind, Some(&mask), seed);
             paper_ok += under(Profile::Paper).is_success() as usize;
             let s = under(Profile::Practical);
             assert!(s.is_success(), "seed {seed}");
-            assert!(reference::is_valid_path_brute_force(&q.planning, &s.path));
+            assert!(reference::is_valid_path_brute_force(q.planning(), &s.path));
             assert!(s.length <= 1.03 * optimum, "{} vs {optimum}", s.length);
             practical_ok += 1;
         }
@@ -213,12 +189,10 @@ fn every_sampling_planner_is_reliable_and_deterministic_in_practice() {
             .into_iter()
             .filter(|&k| k != PlannerKind::LtaStar)
         {
-            let options = Profile::Practical.sampler_options();
-            let config = Profile::Practical.config(kind, &q.problem);
-            let s = plan_with_options(kind, q, Some(&mask), &options, &config, 3).unwrap();
+            let s = q.with(Profile::Practical, kind, Some(&mask), 3);
             assert!(s.is_success(), "{kind}");
             assert!(
-                reference::is_valid_path_brute_force(&q.planning, &s.path),
+                reference::is_valid_path_brute_force(q.planning(), &s.path),
                 "{kind}"
             );
             assert!(
@@ -226,7 +200,7 @@ fn every_sampling_planner_is_reliable_and_deterministic_in_practice() {
                 "{kind}: {} vs {optimum}",
                 s.length
             );
-            let again = plan_with_options(kind, q, Some(&mask), &options, &config, 3).unwrap();
+            let again = q.with(Profile::Practical, kind, Some(&mask), 3);
             assert_eq!(again.path, s.path, "{kind}");
         }
     }
@@ -240,15 +214,7 @@ fn unreachable_goals_end_cleanly_under_the_practical_profile() {
     let mask = Mask::from_fn(80, 60, |r, _| r == 30).unwrap();
     for kind in PlannerKind::ALL {
         let config = Profile::Practical.config(kind, &q.problem);
-        let s = plan_with_options(
-            kind,
-            &q,
-            Some(&mask),
-            &Profile::Practical.sampler_options(),
-            &config,
-            1,
-        )
-        .unwrap();
+        let s = q.with(Profile::Practical, kind, Some(&mask), 1);
         assert!(!s.is_success(), "{kind}");
         if kind != PlannerKind::LtaStar {
             assert!(s.iterations <= config.max_iterations);

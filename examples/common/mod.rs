@@ -2,9 +2,10 @@
 //! of the paper on one query over ten seeds under a profile (practical unless `paper` is
 //! named), print a table like the paper's Table 3, and draw
 //! every planner's path.
+use cnrrt::Query;
 use cnrrt::core::Solution;
 use cnrrt::picture::{plan_picture, write_picture};
-use cnrrt::{PlannerKind, Profile, Query};
+use cnrrt::{Guidance, PlanOptions, PlannerKind, PreparedMap, Profile};
 use std::error::Error;
 use std::path::Path;
 
@@ -17,22 +18,8 @@ pub const PLANNERS: [PlannerKind; 5] = [
     PlannerKind::LtaStar,
 ];
 
-fn mean_std(v: &[f64]) -> Option<(f64, f64)> {
-    if v.is_empty() {
-        return None;
-    }
-    let n = v.len() as f64;
-    let mean = v.iter().sum::<f64>() / n;
-    let var = if v.len() > 1 {
-        v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1.0)
-    } else {
-        0.0
-    };
-    Some((mean, var.sqrt()))
-}
-
 fn show(v: &[f64], digits: usize) -> String {
-    mean_std(v).map_or("–".into(), |(m, s)| {
+    cnrrt::core::mean_std(v).map_or("–".into(), |(m, s)| {
         format!("{m:.digits$} ± {s:.digits$}")
     })
 }
@@ -51,6 +38,7 @@ pub fn profile_arg(position: usize) -> Result<Profile, Box<dyn Error>> {
 /// `<out>/<planner>.svg` and `.png` of each planner's first run.
 pub fn compare(
     title: &str,
+    map: &PreparedMap,
     query: &Query,
     seeds: u64,
     profile: Profile,
@@ -60,13 +48,13 @@ pub fn compare(
     std::fs::create_dir_all(out)?;
     println!(
         "{title}: {} x {} cells, margin {}, start ({}, {}), goal ({}, {})",
-        query.raw.width(),
-        query.raw.height(),
-        query.margin,
-        query.problem.start.x,
-        query.problem.start.y,
-        query.problem.goal.x,
-        query.problem.goal.y
+        map.raw().width(),
+        map.raw().height(),
+        map.margin(),
+        query.start.x,
+        query.start.y,
+        query.goal.x,
+        query.goal.y
     );
     println!(
         "{seeds} seeds per planner, the {profile} profile; model {}\n",
@@ -76,20 +64,22 @@ pub fn compare(
         "| planner | length (cells) | time (ms) | planning (ms) | inference (ms) | smoothness (rad) | success |"
     );
     println!("|---|---|---|---|---|---|---|");
-    let options = profile.guided_options();
     for kind in PLANNERS {
-        let mut config = profile.config(kind, &query.problem);
         let runs = if kind == PlannerKind::LtaStar {
             1
         } else {
             seeds
         };
         let mut solutions: Vec<Solution> = Vec::new();
+        let mut first = None;
         for seed in 0..runs {
-            config.record_tree = seed == 0; // the picture's tree; not timed differently enough to matter
-            solutions.push(cnrrt::plan_guided(
-                kind, query, &predictor, &options, &config, seed,
-            )?);
+            let options = PlanOptions {
+                record_tree: seed == 0, // the picture's tree; not timed differently enough to matter
+                ..PlanOptions::with_profile(profile, seed)
+            };
+            let plan = map.plan(kind, query, Guidance::Model(&predictor), &options)?;
+            solutions.push(plan.solution.clone());
+            first.get_or_insert(plan);
         }
         let ok: Vec<&Solution> = solutions.iter().filter(|s| s.is_success()).collect();
         let lengths: Vec<f64> = ok.iter().map(|s| s.length).collect();
@@ -123,13 +113,8 @@ pub fn compare(
             solutions.len()
         );
         // The picture of the first run, with the region the planner followed.
-        let first = &solutions[0];
-        let region = cnrrt::region_of(kind)
-            .map(|k| -> Result<_, Box<dyn Error>> {
-                Ok(cnrrt::predict_regions(&predictor, query)?.mask(k, options.threshold))
-            })
-            .transpose()?;
-        let svg = plan_picture(kind, query, region.as_ref(), first).to_svg();
+        let first = first.ok_or("no run")?;
+        let svg = plan_picture(map, &first).to_svg();
         write_picture(&out.join(format!("{}.svg", kind.name())), &svg)?;
         write_picture(&out.join(format!("{}.png", kind.name())), &svg)?;
     }
@@ -139,10 +124,10 @@ pub fn compare(
 
 #[allow(dead_code)] // custom_map does not use it
 /// Loads fixture scenario `map` (e.g. `hard/map1.png`) from `fixtures/maps`.
-pub fn fixture(map: &str) -> Result<Query, Box<dyn Error>> {
+pub fn fixture(map: &str) -> Result<(PreparedMap, Query), Box<dyn Error>> {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures/maps");
-    let text = std::fs::read_to_string(dir.join("scenarios.json"))?;
-    let scenarios: Vec<cnrrt::corners::generate::Scenario> = serde_json::from_str(&text)?;
+    let scenarios: Vec<cnrrt::grid::generate::Scenario> =
+        cnrrt::grid::scenarios::load_scenarios(dir.join("scenarios.json"))?;
     let s = scenarios
         .iter()
         .find(|s| s.map == map)
@@ -150,5 +135,5 @@ pub fn fixture(map: &str) -> Result<Query, Box<dyn Error>> {
     let raw = cnrrt::grid::io::load_map(dir.join(&s.map))?;
     let start = cnrrt::core::Point::new(s.start[0], s.start[1]);
     let goal = cnrrt::core::Point::new(s.goal[0], s.goal[1]);
-    Ok(Query::new(raw, s.margin, start, goal)?)
+    Ok((PreparedMap::new(raw, s.margin)?, Query::new(start, goal)))
 }

@@ -3,10 +3,11 @@
 //! inputs through them on stable Rust (this file is included there by path, so it uses only
 //! the crates both have: cnrrt and arbitrary).
 use arbitrary::{Arbitrary, Unstructured};
+use cnrrt::Query;
 use cnrrt::core::Point;
 use cnrrt::grid::reference::is_valid_path_brute_force;
 use cnrrt::grid::{Mask, OccupancyGrid, Regions, io};
-use cnrrt::{PlannerKind, Query, SamplerOptions, plan_with_options};
+use cnrrt::{Guidance, PlanOptions, PlannerKind, PreparedMap, SamplerOptions};
 
 /// PNG and PGM bytes (the image parser behind `.png`, `.pgm` and masks): an error or a grid
 /// whose size matches its cells, never a panic.
@@ -100,7 +101,7 @@ pub fn plan_small_grid(bytes: &[u8]) {
     } else {
         input.margin
     };
-    let Ok(query) = Query::new(raw, margin, start, goal) else {
+    let Ok(map) = PreparedMap::new(raw, margin) else {
         return;
     };
     let kind = PlannerKind::ALL[usize::from(input.planner) % PlannerKind::ALL.len()];
@@ -113,21 +114,26 @@ pub fn plan_small_grid(bytes: &[u8]) {
         ..SamplerOptions::default()
     };
     let mask = Mask::from_fn(w, h, |r, c| bit(r * w + c + 7)).ok();
-    let Ok(solution) =
-        plan_with_options(kind, &query, mask.as_ref(), &options, &config, input.seed)
-    else {
+    let guidance = mask.as_ref().map_or(Guidance::None, Guidance::Mask);
+    let options = PlanOptions {
+        config: Some(config),
+        sampler: Some(options),
+        ..PlanOptions::paper(input.seed)
+    };
+    let Ok(plan) = map.plan(kind, &Query::new(start, goal), guidance, &options) else {
         return;
     };
+    let solution = plan.solution;
     if solution.is_success() {
         let path = &solution.path;
         assert_eq!(path.first(), Some(&start));
         assert_eq!(path.last(), Some(&goal));
-        assert!(is_valid_path_brute_force(&query.planning, path), "{path:?}");
+        assert!(is_valid_path_brute_force(map.planning(), path), "{path:?}");
     } else {
         assert!(solution.path.is_empty());
     }
     if kind == PlannerKind::LtaStar && input.snap {
-        let regions = Regions::new(&query.planning);
+        let regions = Regions::new(map.planning());
         let cell = |p: &Point| (p.y as usize, p.x as usize);
         let reachable = regions.connected(cell(&start), cell(&goal));
         assert_eq!(solution.is_success(), reachable, "LTA* against the regions");

@@ -16,11 +16,15 @@
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]
 
-use cnrrt::corners::generate::{Density, Scenario};
+use cnrrt::Query;
+use cnrrt::core::Problem;
+use cnrrt::grid::generate::{Density, Scenario};
 use cnrrt::grid::io;
-use cnrrt::{PlanError, PlannerKind, Query};
+use cnrrt::grid::scenarios::{ScenarioError, load_scenarios};
+use cnrrt::{Guidance, PlanError, PlanOptions, PlannerKind, PreparedMap};
 use serde::Serialize;
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 /// Why an experiment could not run.
 #[derive(Debug, thiserror::Error)]
@@ -33,6 +37,9 @@ pub enum BenchError {
         /// What went wrong.
         reason: String,
     },
+    /// A scenario file could not be read or parsed.
+    #[error(transparent)]
+    Scenarios(#[from] ScenarioError),
     /// A query could not be planned.
     #[error("{problem}: {source}")]
     Plan {
@@ -48,6 +55,61 @@ pub fn fixtures_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/maps")
 }
 
+/// A query posed on a prepared map.
+#[derive(Clone, Debug)]
+pub struct Posed {
+    /// The map, prepared once (shared by the queries on it).
+    pub map: Arc<PreparedMap>,
+    /// Start and goal.
+    pub query: Query,
+    /// The query checked on the map.
+    pub problem: Problem,
+}
+
+impl Posed {
+    /// Poses `query` on `map`; `name` names the problem in errors.
+    pub fn new(map: Arc<PreparedMap>, query: Query, name: &str) -> Result<Self, BenchError> {
+        let problem = map.problem(&query).map_err(|source| BenchError::Plan {
+            problem: name.to_string(),
+            source,
+        })?;
+        Ok(Self {
+            map,
+            query,
+            problem,
+        })
+    }
+
+    /// Prepares `raw` with `margin` and poses `query` on it.
+    pub fn prepare(
+        raw: cnrrt::grid::OccupancyGrid,
+        margin: f64,
+        query: Query,
+        name: &str,
+    ) -> Result<Self, BenchError> {
+        let map = PreparedMap::new(raw, margin).map_err(|source| BenchError::Plan {
+            problem: name.to_string(),
+            source,
+        })?;
+        Self::new(Arc::new(map), query, name)
+    }
+
+    /// The planning grid (the map inflated by the margin).
+    pub fn planning(&self) -> &cnrrt::grid::OccupancyGrid {
+        self.map.planning()
+    }
+
+    /// Plans the query.
+    pub fn plan(
+        &self,
+        kind: PlannerKind,
+        guidance: Guidance<'_>,
+        options: &PlanOptions,
+    ) -> Result<cnrrt::Plan, PlanError> {
+        self.map.plan(kind, &self.query, guidance, options)
+    }
+}
+
 /// One benchmark problem: a map, its density and the query on it.
 #[derive(Clone, Debug)]
 pub struct BenchProblem {
@@ -55,20 +117,14 @@ pub struct BenchProblem {
     pub name: String,
     /// Sparse, medium or hard.
     pub density: Density,
-    /// The inflated map, start and goal.
-    pub query: Query,
+    /// The query on its prepared map.
+    pub posed: Posed,
 }
 
 /// Loads the problems listed in `dir/scenarios.json`.
 pub fn fixture_problems(dir: impl AsRef<Path>) -> Result<Vec<BenchProblem>, BenchError> {
     let dir = dir.as_ref();
-    let file = dir.join("scenarios.json");
-    let fail = |reason: String| BenchError::Fixture {
-        path: file.display().to_string(),
-        reason,
-    };
-    let text = std::fs::read_to_string(&file).map_err(|e| fail(e.to_string()))?;
-    let scenarios: Vec<Scenario> = serde_json::from_str(&text).map_err(|e| fail(e.to_string()))?;
+    let scenarios: Vec<Scenario> = load_scenarios(dir.join("scenarios.json"))?;
     scenarios
         .into_iter()
         .map(|s| {
@@ -76,17 +132,11 @@ pub fn fixture_problems(dir: impl AsRef<Path>) -> Result<Vec<BenchProblem>, Benc
                 path: s.map.clone(),
                 reason: e.to_string(),
             })?;
-            let start = cnrrt::core::Point::new(s.start[0], s.start[1]);
-            let goal = cnrrt::core::Point::new(s.goal[0], s.goal[1]);
-            let query =
-                Query::new(raw, s.margin, start, goal).map_err(|source| BenchError::Plan {
-                    problem: s.map.clone(),
-                    source,
-                })?;
+            let posed = Posed::prepare(raw, s.margin, Query::from_xy(s.start, s.goal), &s.map)?;
             Ok(BenchProblem {
                 name: s.map,
                 density: s.density,
-                query,
+                posed,
             })
         })
         .collect()
@@ -116,8 +166,9 @@ pub struct Protocol {
     pub planners: Vec<PlannerKind>,
     /// Runs per planner and problem, seeds `0..seeds` (the paper: 10).
     pub seeds: u64,
-    /// Options for the learned planners (threshold, noise).
-    pub guided: cnrrt::GuidedOptions,
+    /// Options for the learned planners (threshold, noise, sampling probabilities, Neural
+    /// Connect); the profile and the seed are the protocol's.
+    pub guided: PlanOptions,
     /// Keep each run's best cost per iteration (for convergence curves).
     pub keep_traces: bool,
     /// Shortcut the RRT* variants' paths after planning (off in the paper).
@@ -136,7 +187,7 @@ impl Default for Protocol {
         Self {
             planners: PAPER_PLANNERS.to_vec(),
             seeds: 10,
-            guided: cnrrt::GuidedOptions::default(),
+            guided: PlanOptions::paper(0),
             keep_traces: false,
             shortcut: false,
             profile: cnrrt::Profile::Paper,
@@ -194,17 +245,19 @@ pub fn run(
     let mut runs = Vec::new();
     for problem in problems {
         for &kind in &protocol.planners {
-            if kind.needs_prediction() && predictor.is_none() {
+            if kind.region().is_some() && predictor.is_none() {
                 continue;
             }
-            let mut config = protocol.profile.config(kind, &problem.query.problem);
+            let mut config = protocol.profile.config(kind, &problem.posed.problem);
             config.shortcut |= protocol.shortcut;
-            let guided = match protocol.profile {
-                cnrrt::Profile::Paper => protocol.guided,
-                cnrrt::Profile::Practical => cnrrt::GuidedOptions {
-                    sampler: cnrrt::Profile::Practical.sampler_options(),
-                    ..protocol.guided
+            let guided = PlanOptions {
+                profile: protocol.profile,
+                config: Some(config),
+                sampler: match protocol.profile {
+                    cnrrt::Profile::Paper => protocol.guided.sampler,
+                    cnrrt::Profile::Practical => None,
                 },
+                ..protocol.guided.clone()
             };
             // LTA* is deterministic: one run stands for every seed.
             let seeds = if kind == PlannerKind::LtaStar {
@@ -212,30 +265,31 @@ pub fn run(
             } else {
                 protocol.seeds
             };
-            let mut variants = vec![(String::new(), guided)];
+            let connects = guided.neural_connect.is_some();
+            let mut variants = vec![(String::new(), guided.clone())];
             if protocol.both_neural_connect
                 && kind == PlannerKind::NeuralInformedRrtStar
-                && guided.neural_connect.is_some()
+                && connects
             {
-                let without = cnrrt::GuidedOptions {
+                let without = PlanOptions {
                     neural_connect: None,
-                    ..guided
+                    ..guided.clone()
                 };
                 variants.push((NO_NEURAL_CONNECT.to_string(), without));
             }
             for (variant, guided) in variants {
                 for seed in 0..seeds {
-                    let failed = |source| BenchError::Plan {
-                        problem: problem.name.clone(),
-                        source,
+                    let guidance = predictor.map_or(Guidance::None, Guidance::Model);
+                    let options = PlanOptions {
+                        seed,
+                        ..guided.clone()
                     };
-                    let s = match predictor {
-                        Some(p) => {
-                            cnrrt::plan_guided(kind, &problem.query, p, &guided, &config, seed)
-                        }
-                        None => cnrrt::plan(kind, &problem.query, None, &config, seed),
-                    }
-                    .map_err(failed)?;
+                    let s = (problem.posed.plan(kind, guidance, &options))
+                        .map_err(|source| BenchError::Plan {
+                            problem: problem.name.clone(),
+                            source,
+                        })?
+                        .solution;
                     let finite = |v: f64| v.is_finite().then_some(v);
                     runs.push(Run {
                         map: problem.name.clone(),
@@ -286,19 +340,10 @@ impl Stat {
     /// ```
     pub fn of(values: impl IntoIterator<Item = f64>) -> Option<Self> {
         let v: Vec<f64> = values.into_iter().collect();
-        if v.is_empty() {
-            return None;
-        }
-        let n = v.len() as f64;
-        let mean = v.iter().sum::<f64>() / n;
-        let var = if v.len() > 1 {
-            v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1.0)
-        } else {
-            0.0
-        };
+        let (mean, std) = cnrrt::core::mean_std(&v)?;
         Some(Self {
             mean,
-            std: var.sqrt(),
+            std,
             n: v.len(),
         })
     }
@@ -380,125 +425,8 @@ pub fn density_name(d: Density) -> &'static str {
     }
 }
 
-/// The machine and commit a table was made on.
-pub fn provenance() -> String {
-    let cpu = std::fs::read_to_string("/proc/cpuinfo")
-        .ok()
-        .and_then(|t| {
-            t.lines()
-                .find(|l| l.starts_with("model name"))
-                .and_then(|l| l.split(':').nth(1))
-                .map(|s| s.trim().to_string())
-        })
-        .unwrap_or_else(|| "unknown CPU".into());
-    let cores = std::thread::available_parallelism().map_or(0, |n| n.get());
-    let commit = std::process::Command::new("git")
-        .args(["rev-parse", "--short", "HEAD"])
-        .output()
-        .ok()
-        .filter(|o| o.status.success())
-        .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string())
-        .unwrap_or_else(|| "unknown".into());
-    format!("{cpu}, {cores} cores; commit {commit}; release build; runs one at a time")
-}
-
-/// A progress bar over `total` runs, drawn on stderr.
-pub fn progress_bar(total: usize) -> indicatif::ProgressBar {
-    let bar = indicatif::ProgressBar::new(total as u64);
-    if let Ok(style) = indicatif::ProgressStyle::with_template(
-        "{elapsed_precise} [{bar:40}] {pos}/{len} runs ({eta} left)",
-    ) {
-        bar.set_style(style.progress_chars("=> "));
-    }
-    bar
-}
-
-pub mod guidance;
+pub mod experiments;
 pub mod plot;
 pub mod reliability;
-pub mod reliability_report;
+pub mod report;
 pub mod stress;
-
-/// RRT* settings as a table prints them, written from the values (never a fixed string).
-///
-/// ```
-/// let c = cnrrt::PlannerKind::ConvexNeuralRrtStar.paper_config();
-/// let text = cnrrt_bench::config_text(&c);
-/// assert!(text.starts_with("1000 iterations, η = 5, r_near = 7, goal bias 0.05"));
-/// assert!(text.contains("early stop when the cost improves by less than 0.01 cells over 100 iterations"));
-/// ```
-pub fn config_text(c: &cnrrt::core::RrtStarConfig) -> String {
-    let mut t = format!(
-        "{} iterations, η = {}, r_near = {}, goal bias {}",
-        c.max_iterations, c.step, c.radius, c.goal_bias
-    );
-    if let Some(g) = c.shrinking_radius {
-        t += &format!(" (shrinking as {g:.1}·√(ln n / n))");
-    }
-    if let Some(e) = c.early_stop {
-        t += &format!(
-            ", early stop when the cost improves by less than {} cells over {} iterations",
-            e.epsilon, e.window
-        );
-    }
-    for (on, name) in [
-        (c.shortcut, "shortcut"),
-        (c.tighten, "tightening"),
-        (c.extend_to_reachable, "reachable extension"),
-    ] {
-        if on {
-            t += &format!(", {name}");
-        }
-    }
-    if let Some(limit) = c.time_limit {
-        t += &format!(", time limit {limit:?}");
-    }
-    t
-}
-
-/// The learned planners' sampling probabilities, written from the values.
-///
-/// ```
-/// let text = cnrrt_bench::sampler_text(&cnrrt::SamplerOptions::default());
-/// assert_eq!(text, "Neural α = 0.5; Convex-Neural α_explore = 0.2, α_pred = 0.5");
-/// ```
-pub fn sampler_text(s: &cnrrt::SamplerOptions) -> String {
-    let mut t = format!(
-        "Neural α = {}; Convex-Neural α_explore = {}, α_pred = {}",
-        s.neural_alpha, s.alpha_explore, s.alpha_pred
-    );
-    if s.uniform_share > 0.0 {
-        t += &format!(", uniform share {}", s.uniform_share);
-    }
-    if s.corner_jitter > 0.0 {
-        t += &format!(", corner jitter {} cells", s.corner_jitter);
-    }
-    if let Some(after) = s.rescue_after {
-        let region = match s.rescue_region {
-            cnrrt::RescueRegion::Uniform => "uniform samples",
-            cnrrt::RescueRegion::PathRegion => "Neural RRT*'s sampler on the predicted path region",
-        };
-        t += &format!(
-            ", rescue after {after} iterations without a path ({} of the samples from {region})",
-            s.rescue_share
-        );
-    }
-    t
-}
-
-/// [`sampler_text`] plus Neural Informed RRT*'s Neural Connect, written from the values.
-///
-/// ```
-/// let text = cnrrt_bench::guided_text(&cnrrt::GuidedOptions::default());
-/// assert!(text.ends_with("Neural Informed RRT* with Neural Connect (up to 5 model runs)"));
-/// ```
-pub fn guided_text(g: &cnrrt::GuidedOptions) -> String {
-    let connect = match g.neural_connect {
-        Some(c) => format!(
-            "Neural Informed RRT* with Neural Connect (up to {} model runs)",
-            c.runs
-        ),
-        None => "Neural Informed RRT* without Neural Connect".to_string(),
-    };
-    format!("{}; {connect}", sampler_text(&g.sampler))
-}

@@ -1,5 +1,6 @@
 //! Small SVG charts for the results (line charts and heatmaps), with no font or plotting
 //! dependency: text is left to the viewer's SVG renderer.
+use cnrrt::picture::escape;
 use std::fmt::Write;
 
 /// One line of a line chart.
@@ -15,18 +16,16 @@ pub struct Series {
     pub dashed: bool,
 }
 
+/// The series colours of the experiments' charts, in planner order; the last, grey, is for
+/// reference lines.
+pub const COLORS: [&str; 5] = ["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#555555"];
+
 const W: f64 = 720.0;
 const H: f64 = 440.0;
 const LEFT: f64 = 70.0;
 const RIGHT: f64 = 200.0;
 const TOP: f64 = 40.0;
 const BOTTOM: f64 = 50.0;
-
-fn esc(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-}
 
 /// About five round tick values covering `[lo, hi]`.
 fn ticks(lo: f64, hi: f64) -> Vec<f64> {
@@ -98,7 +97,7 @@ pub fn line_chart(title: &str, x_label: &str, y_label: &str, series: &[Series]) 
         s,
         r#"<text x="{}" y="22" font-size="15" text-anchor="middle">{}</text>"#,
         LEFT + pw / 2.0,
-        esc(title)
+        escape(title)
     );
     let _ = write!(
         s,
@@ -133,14 +132,14 @@ pub fn line_chart(title: &str, x_label: &str, y_label: &str, series: &[Series]) 
         r#"<text x="{}" y="{}" text-anchor="middle">{}</text>"#,
         LEFT + pw / 2.0,
         H - 12.0,
-        esc(x_label)
+        escape(x_label)
     );
     let _ = write!(
         s,
         r#"<text x="16" y="{}" text-anchor="middle" transform="rotate(-90 16 {})">{}</text>"#,
         TOP + ph / 2.0,
         TOP + ph / 2.0,
-        esc(y_label)
+        escape(y_label)
     );
     for (i, ser) in series.iter().enumerate() {
         let dash = if ser.dashed {
@@ -177,7 +176,7 @@ pub fn line_chart(title: &str, x_label: &str, y_label: &str, series: &[Series]) 
             ser.color,
             lx + 30.0,
             ly + 4.0,
-            esc(&ser.label)
+            escape(&ser.label)
         );
     }
     s.push_str("</svg>\n");
@@ -223,7 +222,7 @@ pub fn heatmap(
         s,
         r#"<text x="{}" y="20" font-size="14" text-anchor="middle">{}</text>"#,
         w / 2.0,
-        esc(title)
+        escape(title)
     );
     for (r, row) in values.iter().enumerate() {
         for (c, v) in row.iter().enumerate() {
@@ -241,7 +240,7 @@ pub fn heatmap(
                             r#"<text x="{}" y="{}" text-anchor="middle" fill="{ink}">{}</text>"#,
                             x + cell / 2.0,
                             y + cell / 2.0 + 4.0,
-                            esc(&label(*v))
+                            escape(&label(*v))
                         ),
                     )
                 }
@@ -274,14 +273,14 @@ pub fn heatmap(
         r#"<text x="{}" y="{}" text-anchor="middle">{}</text>"#,
         left + cell * xs.len() as f64 / 2.0,
         h - 10.0,
-        esc(x_label)
+        escape(x_label)
     );
     let _ = write!(
         s,
         r#"<text x="14" y="{}" text-anchor="middle" transform="rotate(-90 14 {})">{}</text>"#,
         top + cell * ys.len() as f64 / 2.0,
         top + cell * ys.len() as f64 / 2.0,
-        esc(y_label)
+        escape(y_label)
     );
     s.push_str("</svg>\n");
     s

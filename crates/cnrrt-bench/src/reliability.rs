@@ -9,12 +9,15 @@
 //!   the city crops and the Berlin maps are held out entirely;
 //! - **eval**: the committed files (`fixtures/maps`, `fixtures/families`, and the Berlin maps
 //!   of `fixtures/movingai` at 256, 512 and 1024).
+use crate::Posed;
 use crate::{BenchError, fixture_problems};
-use cnrrt::corners::families::{Family, FamilyScenario, generate_family_map};
-use cnrrt::corners::generate::{Density, GeneratorOptions, generate_map};
+use cnrrt::Query;
 use cnrrt::grid::OccupancyGrid;
+use cnrrt::grid::families::{Family, FamilyScenario, generate_family_map};
+use cnrrt::grid::generate::{Density, GeneratorOptions, generate_map};
 use cnrrt::grid::io::{self, ScenarioEntry};
-use cnrrt::{Query, core::Point};
+use cnrrt::grid::scenarios::load_scenarios;
+use cnrrt::{Guidance, PlanOptions, core::Point};
 use std::path::{Path, PathBuf};
 
 /// One problem of a set.
@@ -24,8 +27,8 @@ pub struct SetProblem {
     pub set: String,
     /// The problem's name within the set.
     pub name: String,
-    /// The query.
-    pub query: Query,
+    /// The query on its prepared map.
+    pub posed: Posed,
 }
 
 /// Which collection.
@@ -87,14 +90,11 @@ fn query(
     s: Point,
     g: Point,
 ) -> Result<SetProblem, BenchError> {
-    let query = Query::new(raw, margin, s, g).map_err(|source| BenchError::Plan {
-        problem: name.clone(),
-        source,
-    })?;
+    let posed = Posed::prepare(raw, margin, Query::new(s, g), &name)?;
     Ok(SetProblem {
         set: set.to_string(),
         name,
-        query,
+        posed,
     })
 }
 
@@ -125,9 +125,7 @@ pub fn upscale(grid: &OccupancyGrid, k: usize) -> OccupancyGrid {
 /// Loads a family's committed `scenarios.json`.
 pub fn family_problems(dir: &Path, family: Family) -> Result<Vec<SetProblem>, BenchError> {
     let folder = dir.join(family.name());
-    let file = folder.join("scenarios.json");
-    let text = std::fs::read_to_string(&file).map_err(|e| fail(&file, e))?;
-    let scenarios: Vec<FamilyScenario> = serde_json::from_str(&text).map_err(|e| fail(&file, e))?;
+    let scenarios: Vec<FamilyScenario> = load_scenarios(folder.join("scenarios.json"))?;
     scenarios
         .into_iter()
         .map(|s| {
@@ -179,7 +177,7 @@ pub fn collection_problems(
                 out.push(SetProblem {
                     set: format!("fixtures-{}", p.density.name()),
                     name: p.name,
-                    query: p.query,
+                    posed: p.posed,
                 });
             }
             for family in FAMILIES {
@@ -187,19 +185,24 @@ pub fn collection_problems(
             }
             for size in MOVINGAI_SIZES {
                 let name = format!("Berlin_0_{size}.map");
-                let raw = load(&name)?;
+                // One prepared map answers all of its queries.
+                let map = cnrrt::PreparedMap::new(load(&name)?, 0.0).map_err(|source| {
+                    BenchError::Plan {
+                        problem: name.clone(),
+                        source,
+                    }
+                })?;
+                let map = std::sync::Arc::new(map);
                 for (i, (s, g)) in longest_queries(&load_scen(&name)?, movingai_queries)
                     .into_iter()
                     .enumerate()
                 {
-                    out.push(query(
-                        &format!("movingai-{size}"),
-                        format!("{name}#{i}"),
-                        raw.clone(),
-                        0.0,
-                        s,
-                        g,
-                    )?);
+                    let problem = format!("{name}#{i}");
+                    out.push(SetProblem {
+                        set: format!("movingai-{size}"),
+                        posed: Posed::new(map.clone(), Query::new(s, g), &problem)?,
+                        name: problem,
+                    });
                 }
             }
         }
@@ -291,17 +294,17 @@ impl Variant {
         }
     }
 
-    /// The RRT* settings and guidance options for `query`.
-    pub fn options(&self, query: &Query) -> (cnrrt::core::RrtStarConfig, cnrrt::GuidedOptions) {
+    /// The plan options for `problem`: the paper's, or the practical profile with this
+    /// variant's numbers.
+    pub fn options(&self, problem: &cnrrt::core::Problem) -> PlanOptions {
+        let base = PlanOptions::with_profile(self.profile, 0);
         match self.profile {
-            cnrrt::Profile::Paper => (self.kind.paper_config(), cnrrt::GuidedOptions::default()),
-            cnrrt::Profile::Practical => (
-                self.settings.config(&query.problem),
-                cnrrt::GuidedOptions {
-                    sampler: self.settings.sampler_options(),
-                    ..cnrrt::GuidedOptions::default()
-                },
-            ),
+            cnrrt::Profile::Paper => base,
+            cnrrt::Profile::Practical => PlanOptions {
+                config: Some(self.settings.config(problem)),
+                sampler: Some(self.settings.sampler_options()),
+                ..base
+            },
         }
     }
 }
@@ -356,8 +359,10 @@ impl std::str::FromStr for MaskSource {
 }
 
 /// The label of [`MaskSource::Label`] for `query`, from its LTA* solution.
-pub fn label_prediction(query: &Query, lta: &cnrrt::lta::LtaSolution) -> cnrrt::Prediction {
-    let grid = &query.planning;
+pub fn label_prediction(
+    grid: &cnrrt::grid::OccupancyGrid,
+    lta: &cnrrt::lta::LtaSolution,
+) -> cnrrt::Prediction {
     let ones = |m: Vec<u8>| m.into_iter().map(f32::from).collect::<Vec<f32>>();
     let waypoint = ones(cnrrt_dataset::waypoint_mask(grid, lta.waypoints()));
     let path = ones(cnrrt_dataset::path_mask(grid, &lta.solution.path));
@@ -458,9 +463,12 @@ pub fn run_reliability(
             problem: p.name.clone(),
             source,
         };
-        let lta_config = PlannerKind::LtaStar.paper_config();
+        let exact = PlanOptions::paper(0);
         let mut lta: Vec<cnrrt::core::Solution> = (0..3)
-            .map(|_| cnrrt::plan(PlannerKind::LtaStar, &p.query, None, &lta_config, 0))
+            .map(|_| {
+                let plan = p.posed.plan(PlannerKind::LtaStar, Guidance::None, &exact);
+                plan.map(|plan| plan.solution)
+            })
             .collect::<Result<_, _>>()
             .map_err(failed)?;
         lta.sort_by_key(|s| s.elapsed);
@@ -472,25 +480,24 @@ pub fn run_reliability(
             seed: 0,
             success: lta[1].is_success(),
             valid: !lta[1].is_success()
-                || is_valid_path_brute_force(&p.query.planning, &lta[1].path),
+                || is_valid_path_brute_force(p.posed.planning(), &lta[1].path),
             ratio: lta[1].is_success().then_some(1.0),
             smoothness: lta[1].smoothness.is_finite().then_some(lta[1].smoothness),
             time_s: lta[1].elapsed.as_secs_f64(),
             inference_s: None,
         });
         let prediction = match source {
-            MaskSource::Model => cnrrt::predict_regions(predictor, &p.query).map_err(failed)?,
+            MaskSource::Model => (p.posed.map)
+                .predict(predictor, &p.posed.query)
+                .map_err(failed)?,
             MaskSource::Label => {
-                let exact = cnrrt::lta::lta_star(&p.query.planning, &p.query.problem)
+                let exact = (p.posed.map.lta().search(&p.posed.problem))
                     .map_err(|e| failed(cnrrt::PlanError::from(e)))?;
-                label_prediction(&p.query, &exact)
+                label_prediction(p.posed.planning(), &exact)
             }
         };
-        let (covered, waypoints) = waypoint_coverage(
-            &prediction,
-            &lta[1].path,
-            cnrrt::GuidedOptions::default().threshold,
-        );
+        let (covered, waypoints) =
+            waypoint_coverage(&prediction, &lta[1].path, PlanOptions::default().threshold);
         coverage.push(Coverage {
             set: p.set.clone(),
             problem: p.name.clone(),
@@ -500,29 +507,32 @@ pub fn run_reliability(
         // Neural Connect's joined regions (Neural Informed RRT* only), made once per problem.
         let mut connected: Option<cnrrt::Prediction> = None;
         for v in variants {
-            let (config, guided) = v.options(&p.query);
-            let regions = match (v.kind, source) {
-                (cnrrt::PlannerKind::NeuralInformedRrtStar, MaskSource::Model)
-                    if guided.neural_connect.is_some() =>
-                {
+            let options = v.options(&p.posed.problem);
+            let regions = match (v.kind, source, &options.neural_connect) {
+                (cnrrt::PlannerKind::NeuralInformedRrtStar, MaskSource::Model, Some(connect)) => {
                     if connected.is_none() {
+                        let (s, g) = (p.posed.problem.start, p.posed.problem.goal);
                         let first = prediction.clone();
-                        let joined =
-                            cnrrt::connect_for(v.kind, predictor, &p.query, first, &guided)
-                                .map_err(failed)?;
-                        connected = Some(joined);
+                        let grid = p.posed.planning();
+                        let joined = cnrrt::neural_connect(predictor, grid, &s, &g, first, connect)
+                            .map_err(failed)?;
+                        connected = Some(joined.prediction);
                     }
                     connected.as_ref().expect("made above")
                 }
                 _ => &prediction,
             };
             for seed in 0..seeds {
-                let s = if v.kind.needs_prediction() {
-                    cnrrt::plan_with_prediction(v.kind, &p.query, regions, &guided, &config, seed)
-                } else {
-                    cnrrt::plan_with_options(v.kind, &p.query, None, &guided.sampler, &config, seed)
-                }
-                .map_err(failed)?;
+                let options = PlanOptions {
+                    seed,
+                    ..options.clone()
+                };
+                let guidance = Guidance::Prediction(regions);
+                let s = p
+                    .posed
+                    .plan(v.kind, guidance, &options)
+                    .map_err(failed)?
+                    .solution;
                 let success = s.is_success();
                 runs.push(ReliabilityRun {
                     set: p.set.clone(),
@@ -530,7 +540,7 @@ pub fn run_reliability(
                     variant: v.label.clone(),
                     seed,
                     success,
-                    valid: !success || is_valid_path_brute_force(&p.query.planning, &s.path),
+                    valid: !success || is_valid_path_brute_force(p.posed.planning(), &s.path),
                     ratio: (success && optimum.is_finite()).then(|| s.length / optimum),
                     smoothness: success.then_some(s.smoothness),
                     time_s: s.elapsed.as_secs_f64(),

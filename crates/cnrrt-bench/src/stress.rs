@@ -13,13 +13,15 @@
 //!   two cells exactly when they are edge-connected through free cells), so LTA* must succeed
 //!   exactly on the solvable problems, and no planner may return a path on the others;
 //! - every tenth problem is planned twice with the same seed, and the solutions must agree.
+use crate::Posed;
 use cnrrt::PlannerKind;
+use cnrrt::Query;
 use cnrrt::core::{Point, SeededRng, Solution};
 use cnrrt::corners::convex_corners;
-use cnrrt::corners::generate::{Density, GeneratorOptions, generate_map};
+use cnrrt::grid::generate::{Density, GeneratorOptions, generate_map};
 use cnrrt::grid::reference::{is_valid_path_brute_force, is_valid_segment_brute_force};
 use cnrrt::grid::{Mask, OccupancyGrid};
-use cnrrt::{Profile, Query, plan_with_options};
+use cnrrt::{Guidance, PlanOptions, Profile};
 use std::collections::VecDeque;
 
 /// What the sweep covers.
@@ -59,8 +61,8 @@ pub struct StressProblem {
     pub density: Density,
     /// Safety margin.
     pub margin: f64,
-    /// The query (raw map, planning grid, start, goal).
-    pub query: Query,
+    /// The query on its prepared map (raw map, planning grid, start, goal).
+    pub posed: Posed,
     /// The predicted region handed to the learned planners: one of several kinds (empty,
     /// everything, random cells, a band along the start–goal line), so the samplers see
     /// masks of every quality.
@@ -150,7 +152,7 @@ pub fn stress_problem(options: &StressOptions, index: usize) -> Option<StressPro
         }
         _ => (cell(), cell()),
     };
-    let query = Query::new(raw, margin, start, goal).ok()?;
+    let posed = Posed::prepare(raw, margin, Query::new(start, goal), "stress").ok()?;
     let (w, h) = (planning.width(), planning.height());
     let mut mask_rng = SeededRng::new(seed ^ 0x3a5c);
     let mask = match index % 4 {
@@ -169,7 +171,7 @@ pub fn stress_problem(options: &StressOptions, index: usize) -> Option<StressPro
         index,
         density,
         margin,
-        query,
+        posed,
         mask,
         endpoints,
     })
@@ -274,9 +276,9 @@ pub fn check_problem(
     variants: &[(PlannerKind, Profile)],
     iterations: usize,
 ) -> StressOutcome {
-    let q = &problem.query;
+    let q = &problem.posed;
     let (start, goal) = (q.problem.start, q.problem.goal);
-    let solvable = solvable_by_grid_search(&q.planning, &start, &goal);
+    let solvable = solvable_by_grid_search(q.planning(), &start, &goal);
     let mut violations = Vec::new();
     let mut solved = Vec::new();
     let seed = problem.index as u64;
@@ -288,14 +290,12 @@ pub fn check_problem(
         config
     };
     let run = |kind: PlannerKind, profile: Profile| {
-        plan_with_options(
-            kind,
-            q,
-            Some(&problem.mask),
-            &profile.sampler_options(),
-            &config_of(kind, profile),
-            seed,
-        )
+        let options = PlanOptions {
+            config: Some(config_of(kind, profile)),
+            ..PlanOptions::with_profile(profile, seed)
+        };
+        let plan = q.plan(kind, Guidance::Mask(&problem.mask), &options);
+        plan.map(|plan| plan.solution)
     };
     for &(kind, profile) in variants {
         let s: Solution = match run(kind, profile) {
@@ -324,7 +324,7 @@ pub fn check_problem(
                     "{kind} ({profile}): path does not join start and goal"
                 ));
             }
-            if !is_valid_path_brute_force(&q.planning, &s.path) {
+            if !is_valid_path_brute_force(q.planning(), &s.path) {
                 violations.push(format!("{kind} ({profile}): invalid path {:?}", s.path));
             }
             if s.length < (goal - start).norm() - 1e-9 {

@@ -2,15 +2,16 @@
 //!
 //! Every failure prints one line on stderr and exits non-zero; nothing panics.
 use clap::{Parser, Subcommand};
-use cnrrt::core::Point;
-use cnrrt::{PlannerKind, Query, SamplerOptions, plan_with_options};
 use cnrrt_corners::convex_corners;
-use cnrrt_corners::generate::{
-    Density, GeneratorOptions, Scenario, benchmark_set, generate_map, scenarios_to_json,
-};
-use cnrrt_grid::{DEFAULT_MARGIN, Mask, OccupancyGrid, io};
+use cnrrt_grid::generate::{Density, GeneratorOptions, Scenario, benchmark_set, generate_map};
+use cnrrt_grid::scenarios::scenarios_to_json;
+use cnrrt_grid::{DEFAULT_MARGIN, OccupancyGrid, io};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
+
+mod batch;
+mod planning;
+use planning::{PlanArgs, Session, plan_json};
 
 /// Writes to stdout; a closed pipe (`cnrrt corners ... | head`) ends the program quietly
 /// instead of panicking, any other write error is reported on stderr.
@@ -103,71 +104,14 @@ enum Command {
     },
     /// Plan a path and print it (docs/conventions.md "The command-line contract").
     Plan {
-        /// Map file to read.
-        #[arg(long)]
-        map: PathBuf,
         /// Start as X,Y in cells (x along columns, y along rows).
         #[arg(long, value_parser = parse_xy, allow_hyphen_values = true)]
         start: [f64; 2],
         /// Goal as X,Y in cells.
         #[arg(long, value_parser = parse_xy, allow_hyphen_values = true)]
         goal: [f64; 2],
-        /// rrt-star, informed-rrt-star, neural-rrt-star, neural-informed-rrt-star,
-        /// convex-neural-rrt-star or lta-star.
-        #[arg(long)]
-        planner: PlannerKind,
-        /// Safety margin r_c in cells.
-        #[arg(long, default_value_t = DEFAULT_MARGIN, allow_negative_numbers = true)]
-        margin: f64,
-        /// Seed of the random stream: the same seed gives the same path on any machine.
-        #[arg(long, default_value_t = 0, allow_negative_numbers = true)]
-        seed: u64,
-        /// Predicted region for the learned planners: a PNG/PGM the size of the map, light
-        /// pixels (>= 128) predicted. Without it they run the shipped model.
-        #[arg(long)]
-        mask: Option<PathBuf>,
-        /// Guidance model (ONNX) for the learned planners; default: the lookup of
-        /// docs/decisions.md ($CNRRT_MODEL, then fixtures/models/guidance.onnx).
-        #[arg(long)]
-        model: Option<PathBuf>,
-        /// How the model sees a map larger than 224 cells a side: squash (default: downscaled
-        /// to 224), native (the map's own resolution, up to 1024 a side) or native:N (up to N).
-        #[arg(long)]
-        frame: Option<String>,
-        /// practical (default: budgets that follow the map, the completeness share, path
-        /// smoothing; docs/decisions.md) or paper (the paper's algorithm and numbers exactly).
-        #[arg(long, default_value = "practical")]
-        profile: cnrrt::Profile,
-        /// Iterations N_iter (paper: 1000; practical: from the start-goal distance).
-        #[arg(long, allow_negative_numbers = true)]
-        iterations: Option<usize>,
-        /// Step eta (paper: 5).
-        #[arg(long, allow_negative_numbers = true)]
-        step: Option<f64>,
-        /// Neighbour radius r_near (paper: 7).
-        #[arg(long, allow_negative_numbers = true)]
-        radius: Option<f64>,
-        /// Shortcut the path after planning (off in the paper).
-        #[arg(long)]
-        shortcut: bool,
-        /// Neural and Neural Informed RRT*: probability of sampling the predicted region
-        /// (paper: 0.5).
-        #[arg(long, allow_negative_numbers = true)]
-        neural_alpha: Option<f64>,
-        /// Convex-Neural RRT*: probability of a corner outside the hull (paper: 0.2).
-        #[arg(long, allow_negative_numbers = true)]
-        alpha_explore: Option<f64>,
-        /// Convex-Neural RRT*: inside the hull, probability of a predicted corner (paper: 0.5).
-        #[arg(long, allow_negative_numbers = true)]
-        alpha_pred: Option<f64>,
-        /// Convex-Neural RRT*: mix in rescue samples (see --rescue-region) after this many
-        /// iterations without a path (off in the paper; docs/decisions.md).
-        #[arg(long)]
-        rescue_after: Option<usize>,
-        /// Convex-Neural RRT*: what the rescue samples, uniform (default) or path-region (the
-        /// model's predicted path region, or the --mask given).
-        #[arg(long)]
-        rescue_region: Option<cnrrt::RescueRegion>,
+        #[command(flatten)]
+        args: PlanArgs,
         /// Also draw the plan (obstacles, margin, corners, prediction, hull, tree, path):
         /// SVG, or PNG when the file name ends in .png.
         #[arg(long)]
@@ -175,6 +119,20 @@ enum Command {
         /// Print one JSON object.
         #[arg(long)]
         json: bool,
+    },
+    /// Plan many queries on one map: the map is prepared and the model loaded once. Prints
+    /// one JSON line with prepare_s, then one per query in the fields of `plan --json`.
+    Batch {
+        /// The queries: a Moving AI .scen of the map, or a JSON array of
+        /// {"start": [x, y], "goal": [x, y]} objects (a scenarios.json works) or
+        /// [[x, y], [x, y]] pairs.
+        #[arg(long)]
+        scen: PathBuf,
+        #[command(flatten)]
+        args: PlanArgs,
+        /// Threads that plan on the one prepared map (the output keeps the queries' order).
+        #[arg(long, default_value_t = 1)]
+        threads: usize,
     },
     /// Generate the training dataset (maps, LTA* labels) as .npy files and index.json.
     Dataset {
@@ -193,7 +151,7 @@ enum Command {
         /// Map families to mix in (comma-separated: thin-walls, maze, curved, rooms,
         /// city-crop); none by default.
         #[arg(long, value_delimiter = ',')]
-        families: Vec<cnrrt_corners::families::Family>,
+        families: Vec<cnrrt_grid::families::Family>,
         /// City maps the city-crop family crops (comma-separated files), e.g.
         /// fixtures/movingai/Berlin_0_1024.map.
         #[arg(long, value_delimiter = ',')]
@@ -229,75 +187,6 @@ impl<E: std::fmt::Display> From<E> for Failure {
     fn from(e: E) -> Self {
         Failure(e.to_string())
     }
-}
-
-/// Where a learned planner's prediction comes from, and its sampling probabilities.
-struct Guidance<'a> {
-    mask: Option<PathBuf>,
-    model: Option<&'a Path>,
-    /// The frame policy's name (`--frame`), parsed where the model is loaded.
-    frame: Option<String>,
-    sampler: SamplerOptions,
-}
-
-/// Plans with a given mask, or (for the learned planners without one) with the shipped model;
-/// returns the solution and the mask the planner followed (for the picture).
-fn plan_query(
-    planner: PlannerKind,
-    query: &Query,
-    guidance: Guidance<'_>,
-    config: &cnrrt::core::RrtStarConfig,
-    seed: u64,
-) -> Result<(cnrrt::core::Solution, Option<Mask>), Failure> {
-    let Guidance {
-        mask,
-        model,
-        frame,
-        sampler,
-    } = guidance;
-    // Bad probabilities and frame policies are reported before any file is read or model run.
-    sampler.validate()?;
-    #[cfg(feature = "neural")]
-    let frame = frame.map(|f| f.parse::<cnrrt::FramePolicy>()).transpose()?;
-    let mask = mask.map(Mask::load).transpose()?;
-    if mask.is_some() || !planner.needs_prediction() {
-        let s = plan_with_options(planner, query, mask.as_ref(), &sampler, config, seed)?;
-        return Ok((s, mask));
-    }
-    #[cfg(feature = "neural")]
-    {
-        let mut predictor = cnrrt::load_predictor(model)?;
-        if let Some(frame) = frame {
-            predictor = predictor.with_frame_policy(frame);
-        }
-        let options = cnrrt::GuidedOptions {
-            sampler,
-            ..Default::default()
-        };
-        let prediction = cnrrt::predict_for(planner, &predictor, query, &options)?;
-        let s = cnrrt::plan_with_prediction(planner, query, &prediction, &options, config, seed)?;
-        let region = cnrrt::region_of(planner).map(|k| prediction.mask(k, options.threshold));
-        Ok((s, region))
-    }
-    #[cfg(not(feature = "neural"))]
-    {
-        let _ = (model, frame);
-        Err(cnrrt::PlanError::Unavailable(planner).into())
-    }
-}
-
-/// Draws a plan as SVG: corners always, the prediction and (for Convex-Neural RRT*) its
-/// corners and hull when a mask was given.
-fn write_picture(
-    file: &Path,
-    planner: PlannerKind,
-    query: &Query,
-    mask: Option<&Mask>,
-    s: &cnrrt::core::Solution,
-) -> Result<(), Failure> {
-    let picture = cnrrt::picture::plan_picture(planner, query, mask, s);
-    cnrrt::picture::write_picture(file, &picture.to_svg())
-        .map_err(|e| Failure(format!("{}: cannot write: {e}", file.display())))
 }
 
 /// `X,Y` as two finite numbers.
@@ -356,7 +245,7 @@ const CROP_CITIES: [&str; 2] = ["Boston_0_256.map", "Paris_0_256.map"];
 
 /// Writes `maps` maps of every family into `dir/<family>/`, with a scenarios.json each.
 fn write_families(dir: &Path, maps: u64, cities: &Path) -> Result<usize, Failure> {
-    use cnrrt_corners::families::{Family, city_crop, generate_family_map};
+    use cnrrt_grid::families::{Family, city_crop, generate_family_map};
     let options = GeneratorOptions::default();
     let sources: Vec<OccupancyGrid> = CROP_CITIES
         .iter()
@@ -475,82 +364,28 @@ fn run(cli: Cli) -> Result<(), Failure> {
             Ok(())
         }
         Command::Plan {
-            map,
             start,
             goal,
-            planner,
-            margin,
-            seed,
-            mask,
-            model,
-            frame,
-            profile,
-            iterations,
-            step,
-            radius,
-            shortcut,
-            neural_alpha,
-            alpha_explore,
-            alpha_pred,
-            rescue_after,
-            rescue_region,
+            args,
             svg,
             json,
         } => {
-            let raw = load(&map)?;
-            let query = Query::new(
-                raw,
-                margin,
-                Point::new(start[0], start[1]),
-                Point::new(goal[0], goal[1]),
-            )?;
-            let mut config = profile.config(planner, &query.problem);
-            config.max_iterations = iterations.unwrap_or(config.max_iterations);
-            config.step = step.unwrap_or(config.step);
-            config.radius = radius.unwrap_or(config.radius);
-            config.shortcut |= shortcut;
-            config.record_tree = svg.is_some();
-            let defaults = profile.sampler_options();
-            let sampler = SamplerOptions {
-                neural_alpha: neural_alpha.unwrap_or(defaults.neural_alpha),
-                alpha_explore: alpha_explore.unwrap_or(defaults.alpha_explore),
-                alpha_pred: alpha_pred.unwrap_or(defaults.alpha_pred),
-                rescue_after: rescue_after.or(defaults.rescue_after),
-                rescue_region: rescue_region.unwrap_or(defaults.rescue_region),
-                ..defaults
-            };
-            let guidance = Guidance {
-                mask,
-                model: model.as_deref(),
-                frame,
-                sampler,
-            };
-            let (s, mask) = plan_query(planner, &query, guidance, &config, seed)?;
+            let mut session = Session::prepare(&args, svg.is_some())?;
+            let query = cnrrt::Query::from_xy(start, goal);
+            // A bad start or goal is reported before the options, the mask or the model.
+            session.map.problem(&query)?;
+            session.load_guidance()?;
+            let plan = session.plan(&query)?;
             if let Some(file) = &svg {
-                write_picture(file, planner, &query, mask.as_ref(), &s)?;
+                let picture = cnrrt::picture::plan_picture(&session.map, &plan);
+                cnrrt::picture::write_picture(file, &picture.to_svg())
+                    .map_err(|e| Failure(format!("{}: cannot write: {e}", file.display())))?;
             }
-            let finite = |v: f64| v.is_finite().then_some(v);
+            let s = &plan.solution;
             if json {
-                let path: Vec<[f64; 2]> = s.path.iter().map(|p| [p.x, p.y]).collect();
-                let out = serde_json::json!({
-                    "planner": planner.name(),
-                    "profile": profile.name(),
-                    "map": map.display().to_string(),
-                    "margin": margin,
-                    "seed": seed,
-                    "start": start,
-                    "goal": goal,
-                    "success": s.is_success(),
-                    "path": path,
-                    "length": finite(s.length),
-                    "smoothness": finite(s.smoothness),
-                    "time_s": s.elapsed.as_secs_f64(),
-                    "iterations": s.iterations,
-                    "inference_s": s.inference.map(|d| d.as_secs_f64()),
-                });
-                outln!("{out}");
+                outln!("{}", plan_json(&args, &args.map, &plan));
             } else {
-                outln!("planner: {planner}");
+                outln!("planner: {}", args.planner);
                 outln!("success: {}", s.is_success());
                 if s.is_success() {
                     outln!("length: {:.3}", s.length);
@@ -564,6 +399,16 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 if let Some(d) = s.inference {
                     outln!("inference: {:.6} s", d.as_secs_f64());
                 }
+            }
+            Ok(())
+        }
+        Command::Batch {
+            scen,
+            args,
+            threads,
+        } => {
+            for line in batch::run(&args, &scen, threads)? {
+                outln!("{line}");
             }
             Ok(())
         }
@@ -584,14 +429,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 cities,
                 ..Default::default()
             };
-            let bar = indicatif::ProgressBar::new(maps as u64);
-            bar.set_style(
-                indicatif::ProgressStyle::with_template(
-                    "{elapsed_precise} [{bar:40}] {pos}/{len} maps ({eta} left)",
-                )
-                .map_err(|e| Failure(e.to_string()))?
-                .progress_chars("=> "),
-            );
+            let bar = cnrrt_dataset::progress_bar(maps, "maps");
             let data = cnrrt_dataset::build(&options, |done| bar.set_position(done as u64))?;
             bar.finish_and_clear();
             cnrrt_dataset::write(&data, &out)?;

@@ -181,21 +181,18 @@ fn generate_writes_the_map_and_its_scenario() {
     assert!(args(&png, &json).status.success());
     assert_eq!(std::fs::read(&png).unwrap(), first);
 
-    let scen: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
-    assert_eq!(scen[0]["map"], "maps/h.png");
-    assert_eq!(scen[0]["density"], "hard");
-    assert_eq!(scen[0]["margin"], 2.0);
+    let scen: Vec<cnrrt_grid::generate::Scenario> =
+        cnrrt_grid::scenarios::load_scenarios(&json).unwrap();
+    assert_eq!(scen[0].map, "maps/h.png");
+    assert_eq!(scen[0].density, cnrrt_grid::generate::Density::Hard);
+    assert_eq!((scen[0].margin, scen[0].seed), (2.0, Some(42)));
     let raw = cnrrt_grid::io::load_map(&png).unwrap();
     let planning = raw.inflate(2.0).unwrap();
     use cnrrt_core::Validity;
-    let pt = |k: &str| {
-        cnrrt_core::Point::new(
-            scen[0][k][0].as_f64().unwrap(),
-            scen[0][k][1].as_f64().unwrap(),
-        )
-    };
-    assert!(planning.is_valid_point(&pt("start")) && planning.is_valid_point(&pt("goal")));
+    let pt = |[x, y]: [f64; 2]| cnrrt_core::Point::new(x, y);
+    assert!(
+        planning.is_valid_point(&pt(scen[0].start)) && planning.is_valid_point(&pt(scen[0].goal))
+    );
 
     assert_one_line_error(
         &cnrrt(&[

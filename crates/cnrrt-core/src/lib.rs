@@ -28,7 +28,7 @@ mod validity;
 
 pub use config_error::ConfigError;
 pub use geometry::{Bounds, Point, Problem, ProblemError};
-pub use metrics::{path_length, path_smoothness, wrap_angle};
+pub use metrics::{mean_std, path_length, path_smoothness, wrap_angle};
 pub use rng::SeededRng;
 pub use rrt_star::{Control, EarlyStop, Progress, RrtStar, RrtStarConfig};
 pub use sampler::{

@@ -1,4 +1,5 @@
-//! Path metrics exactly as docs/conventions.md ("Metrics") defines them (paper §3.1).
+//! Path metrics exactly as docs/conventions.md ("Metrics") defines them (paper §3.1), and
+//! the mean ± standard deviation the results report them as.
 use crate::Point;
 use std::f64::consts::PI;
 
@@ -60,6 +61,29 @@ pub fn path_smoothness(path: &[Point]) -> f64 {
         previous = Some(theta);
     }
     total
+}
+
+/// Mean and sample standard deviation (divisor `n − 1`; 0 for one value) of `values`, as the
+/// results tables report every figure; `None` when there are none.
+///
+/// ```
+/// use cnrrt_core::mean_std;
+/// assert_eq!(mean_std(&[1.0, 2.0, 3.0]), Some((2.0, 1.0)));
+/// assert_eq!(mean_std(&[4.0]), Some((4.0, 0.0)));
+/// assert_eq!(mean_std(&[]), None);
+/// ```
+pub fn mean_std(values: &[f64]) -> Option<(f64, f64)> {
+    if values.is_empty() {
+        return None;
+    }
+    let n = values.len() as f64;
+    let mean = values.iter().sum::<f64>() / n;
+    let var = if values.len() > 1 {
+        values.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1.0)
+    } else {
+        0.0
+    };
+    Some((mean, var.sqrt()))
 }
 
 #[cfg(test)]

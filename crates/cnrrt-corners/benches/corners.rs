@@ -1,8 +1,8 @@
 //! Hot paths of cnrrt-corners on a hard 224×224 benchmark map: corner extraction and the
 //! partition by a predicted mask.
 use cnrrt_core::{Bounds, Point, Problem};
-use cnrrt_corners::generate::{Density, GeneratorOptions, generate_map};
 use cnrrt_corners::{convex_corners, convex_corners_into, partition_corners};
+use cnrrt_grid::generate::{Density, GeneratorOptions, generate_map};
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
 

@@ -5,9 +5,9 @@
 //! `cargo run --release -p cnrrt-corners --example contact_sheet -- /tmp/maps.png [families]`
 use cnrrt_core::Point;
 use cnrrt_corners::convex_corners;
-use cnrrt_corners::families::{Family, city_crop, generate_family_map};
-use cnrrt_corners::generate::{GeneratorOptions, benchmark_set, generate_map};
 use cnrrt_grid::OccupancyGrid;
+use cnrrt_grid::families::{Family, city_crop, generate_family_map};
+use cnrrt_grid::generate::{GeneratorOptions, benchmark_set, generate_map};
 use image::{Rgb, RgbImage};
 
 /// One tile: name, raw map, planning grid, start, goal.

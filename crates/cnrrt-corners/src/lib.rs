@@ -2,8 +2,7 @@
 //!
 //! Convex corners of an inflated occupancy grid (paper §3.3, the 3×3 rule of
 //! docs/conventions.md), the partition of those corners by a predicted mask into the three
-//! sets Convex-Neural RRT* samples from (paper §3.6.1), and the seeded generator of the
-//! benchmark maps (paper §4.1).
+//! sets Convex-Neural RRT* samples from (paper §3.6.1).
 //!
 //! ```
 //! use cnrrt_corners::convex_corners;
@@ -16,9 +15,11 @@
 #![deny(missing_docs)]
 
 mod detect;
-pub mod families;
-pub mod generate;
 mod partition;
 
 pub use detect::{Cell, convex_corners, convex_corners_into, is_convex_corner};
 pub use partition::{ConvexHull, CornerPartition, partition_corners, partition_points};
+
+// The map generator moved to cnrrt-grid (it uses no corner code); these paths stay while
+// cnrrt-lta's test and bench, under another change, still name `cnrrt_corners::generate`.
+pub use cnrrt_grid::{families, generate};

@@ -2,11 +2,9 @@
 use crate::encoding::{encode_input, path_mask, waypoint_mask};
 use crate::npy;
 use cnrrt_core::{Point, Problem, SeededRng};
-use cnrrt_corners::families::{Family, city_crop, generate_family_map};
-use cnrrt_corners::generate::{
-    Density, GenerateError, GeneratorOptions, generate_map, sample_pairs,
-};
 use cnrrt_grid::OccupancyGrid;
+use cnrrt_grid::families::{Family, city_crop, generate_family_map};
+use cnrrt_grid::generate::{Density, GenerateError, GeneratorOptions, generate_map, sample_pairs};
 use rayon::prelude::*;
 use serde::Serialize;
 use std::path::Path;
@@ -72,7 +70,7 @@ impl Split {
 pub enum MapKind {
     /// The benchmark generator's polygons at a density.
     Polygons(Density),
-    /// A map family (`cnrrt_corners::families`).
+    /// A map family (`cnrrt_grid::families`).
     Family(Family),
 }
 

@@ -17,6 +17,8 @@
 mod build;
 mod encoding;
 pub mod npy;
+#[cfg(feature = "progress")]
+mod progress;
 
 pub use build::{
     Dataset, DatasetError, DatasetOptions, MapKind, MapRecord, Sample, Split, build, write,
@@ -24,3 +26,5 @@ pub use build::{
 pub use encoding::{
     CHANNELS, ENDPOINT_RADIUS, PATH_RADIUS, WAYPOINT_RADIUS, encode_input, path_mask, waypoint_mask,
 };
+#[cfg(feature = "progress")]
+pub use progress::progress_bar;

@@ -172,8 +172,8 @@ fn files_are_valid_npy_with_the_documented_shapes() {
 /// without a source are a typed error.
 #[test]
 fn families_mix_in_and_regenerate_from_their_seeds() {
-    use cnrrt_corners::families::{Family, city_crop, generate_family_map};
     use cnrrt_dataset::{DatasetError, MapKind};
+    use cnrrt_grid::families::{Family, city_crop, generate_family_map};
     let city = OccupancyGrid::from_fn(300, 260, |r, c| r % 37 < 6 && c % 41 > 12).unwrap();
     let options = DatasetOptions {
         maps: 16,

@@ -9,6 +9,8 @@
 //! * [`Validity`](cnrrt_core::Validity) for grids: a point is valid when its cell is free, a
 //!   segment when every cell whose closed square it touches is free (an exact supercover).
 //! * [`io`]: PNG/PGM images, ROS `map_server` YAML, Moving AI `.map` and `.scen` files.
+//! * [`generate`] and [`families`]: the seeded benchmark maps (paper §4.1) and the map
+//!   families unlike them, with their start–goal queries; [`scenarios`]: their scenario files.
 //!
 //! ```
 //! use cnrrt_core::{Point, Validity};
@@ -23,12 +25,15 @@
 #![deny(missing_docs)]
 
 mod error;
+pub mod families;
+pub mod generate;
 mod grid;
 mod inflate;
 pub mod io;
 mod mask;
 mod reach;
 pub mod reference;
+pub mod scenarios;
 mod segment;
 
 pub use error::{GridError, MapError, MapErrorKind};

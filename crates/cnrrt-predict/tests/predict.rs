@@ -1,8 +1,8 @@
 //! The predictor against the shipped model: parity with Python, the size policy, and a typed
 //! error for every malformed model.
 use cnrrt_core::Point;
-use cnrrt_corners::generate::{Density, GeneratorOptions, generate_map};
 use cnrrt_grid::OccupancyGrid;
+use cnrrt_grid::generate::{Density, GeneratorOptions, generate_map};
 use cnrrt_predict::{FramePolicy, MaskKind, ModelFrame, PredictError, Prediction, Predictor};
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;

@@ -1,9 +1,10 @@
 //! `cnrrt-bench reliability`: runs [`crate::reliability`] and writes practical.md (and the
 //! ablation table) with the command, the machine and every practical number used.
+use super::Failure;
 use crate::reliability::{
     Collection, MaskSource, ReliabilityRun, Variant, collection_problems, median, run_reliability,
 };
-use crate::{progress_bar, provenance};
+use crate::report::{config_text, fmt_value, guided_text, heading, provenance, save};
 use cnrrt::{PlannerKind, PracticalSettings, Profile};
 use std::fmt::Write as _;
 use std::path::PathBuf;
@@ -55,8 +56,6 @@ pub struct ReliabilityArgs {
     #[arg(long, default_value = "docs/results")]
     pub out: PathBuf,
 }
-
-type Failure = Box<dyn std::error::Error>;
 
 /// Applies `name=value` to `settings`.
 pub fn apply_setting(settings: &mut PracticalSettings, assignment: &str) -> Result<(), String> {
@@ -226,7 +225,7 @@ struct Row {
 
 fn row(runs: &[&ReliabilityRun]) -> Row {
     let ok: Vec<&&ReliabilityRun> = runs.iter().filter(|r| r.success).collect();
-    let mean = |v: Vec<f64>| (!v.is_empty()).then(|| v.iter().sum::<f64>() / v.len() as f64);
+    let mean = |v: Vec<f64>| cnrrt::core::mean_std(&v).map(|(mean, _)| mean);
     let ratios: Vec<f64> = ok.iter().filter_map(|r| r.ratio).collect();
     Row {
         runs: runs.len(),
@@ -254,10 +253,6 @@ fn row(runs: &[&ReliabilityRun]) -> Row {
     }
 }
 
-fn show(v: Option<f64>, digits: usize) -> String {
-    v.map_or("–".into(), |v| format!("{v:.digits$}"))
-}
-
 fn table_row(md: &mut String, label: &str, r: &Row) -> std::fmt::Result {
     writeln!(
         md,
@@ -265,12 +260,12 @@ fn table_row(md: &mut String, label: &str, r: &Row) -> std::fmt::Result {
         r.runs,
         100.0 * r.success,
         r.invalid,
-        show(r.ratio, 4),
-        show(r.worst, 3),
-        show(r.smoothness, 2),
-        show(r.time_ms, 2),
-        show(r.planning_ms, 2),
-        show(r.inference_ms, 1),
+        fmt_value(r.ratio, 4),
+        fmt_value(r.worst, 3),
+        fmt_value(r.smoothness, 2),
+        fmt_value(r.time_ms, 2),
+        fmt_value(r.planning_ms, 2),
+        fmt_value(r.inference_ms, 1),
     )
 }
 
@@ -307,7 +302,10 @@ pub fn reliability(args: ReliabilityArgs) -> Result<(), Failure> {
             });
         }
     }
-    let bar = progress_bar(problems.len() * variants.len() * args.seeds as usize);
+    let bar = cnrrt_dataset::progress_bar(
+        problems.len() * variants.len() * args.seeds as usize,
+        "runs",
+    );
     let crate::reliability::ReliabilityResult {
         runs,
         optimum,
@@ -351,18 +349,17 @@ pub fn reliability(args: ReliabilityArgs) -> Result<(), Failure> {
     if !args.practical.is_empty() {
         write!(command, " --practical {}", args.practical.join(","))?;
     }
-    let mut md = String::new();
     let source = match args.mask_source {
         MaskSource::Model => "the model's prediction",
         MaskSource::Label => "the LTA* label as the mask (the oracle ablation)",
     };
-    writeln!(
-        md,
-        "# Both profiles against the LTA* optimum ({} collection, {source})\n",
-        args.collection
-    )?;
-    writeln!(md, "Regenerate: `{command}`.\n")?;
-    writeln!(md, "Machine: {}.  ", provenance())?;
+    let mut md = heading(
+        &format!(
+            "Both profiles against the LTA* optimum ({} collection, {source})",
+            args.collection
+        ),
+        &format!("`{command}`"),
+    );
     writeln!(
         md,
         "Model: `{}`. {} problems, {} seeds per variant (LTA* three times, its median time). The practical profile's numbers: {}. The paper profile: RRT*, Neural and Neural Informed RRT*: {}; Convex-Neural RRT*: {}; {}; no post-processing.\n",
@@ -370,13 +367,13 @@ pub fn reliability(args: ReliabilityArgs) -> Result<(), Failure> {
         problems.len(),
         args.seeds,
         settings_text(&settings),
-        crate::config_text(&PlannerKind::RrtStar.paper_config()),
-        crate::config_text(&PlannerKind::ConvexNeuralRrtStar.paper_config()),
-        crate::guided_text(&Profile::Paper.guided_options()),
+        config_text(&PlannerKind::RrtStar.paper_config()),
+        config_text(&PlannerKind::ConvexNeuralRrtStar.paper_config()),
+        guided_text(&cnrrt::PlanOptions::paper(0)),
     )?;
     writeln!(
         md,
-        "Every successful path is re-checked by the brute-force validity reference (`invalid paths` must be 0). Length / LTA* is over successful runs; LTA* is the exact optimum over convex corners, so a tightened path may be a little shorter (ratio below 1). Time is the whole query, corner extraction and inference included; {}\n",
+        "Every successful path is re-checked by the brute-force validity reference (`invalid paths` must be 0). Length / LTA* is over successful runs; LTA* is the exact optimum over convex corners, so a tightened path may be a little shorter (ratio below 1). Time is the query on its prepared map (inflation, corners and LTA*'s structures are prepared once per map, not timed), inference included; {}\n",
         match args.mask_source {
             MaskSource::Model =>
                 "the model predicts once per problem and that measured time is added to each run.",
@@ -407,11 +404,11 @@ pub fn reliability(args: ReliabilityArgs) -> Result<(), Failure> {
                 md,
                 "| {set} | {profile} | {:.1}% | {} | {} | {} | {} | {} |",
                 100.0 * r.success,
-                show(r.ratio, 4),
-                show(r.time_ms, 2),
-                show(r.planning_ms, 2),
-                show(lta_time, 2),
-                show(recall, 3),
+                fmt_value(r.ratio, 4),
+                fmt_value(r.time_ms, 2),
+                fmt_value(r.planning_ms, 2),
+                fmt_value(lta_time, 2),
+                fmt_value(recall, 3),
             )?;
         }
     }
@@ -431,7 +428,6 @@ pub fn reliability(args: ReliabilityArgs) -> Result<(), Failure> {
         let lta: Vec<&ReliabilityRun> = optimum.iter().filter(|r| &r.set == set).collect();
         table_row(&mut md, "lta-star", &row(&lta))?;
     }
-    std::fs::create_dir_all(&args.out)?;
     let stem = match (collection, args.mask_source) {
         (Collection::Eval, MaskSource::Model) => "practical",
         (Collection::Tune, MaskSource::Model) => "practical-tune",
@@ -439,13 +435,10 @@ pub fn reliability(args: ReliabilityArgs) -> Result<(), Failure> {
         (Collection::Tune, MaskSource::Label) => "practical-tune-label",
     };
     if args.ablate {
-        let mut ab = String::new();
-        writeln!(
-            ab,
-            "# Convex-Neural RRT*'s practical profile, one ingredient off at a time\n"
-        )?;
-        writeln!(ab, "Regenerate: `{command}`.\n")?;
-        writeln!(ab, "Machine: {}.  ", provenance())?;
+        let mut ab = heading(
+            "Convex-Neural RRT*'s practical profile, one ingredient off at a time",
+            &format!("`{command}`"),
+        );
         writeln!(
             ab,
             "The full profile: {}. Each row switches one ingredient off; all sets together, then per set. {} seeds per problem.\n",
@@ -482,10 +475,10 @@ pub fn reliability(args: ReliabilityArgs) -> Result<(), Failure> {
                 )?;
             }
         }
-        std::fs::write(args.out.join(format!("{stem}-ablation.md")), &ab)?;
+        save(&args.out, &format!("{stem}-ablation.md"), &ab)?;
         print!("{ab}");
     }
-    std::fs::write(args.out.join(format!("{stem}.md")), &md)?;
+    save(&args.out, &format!("{stem}.md"), &md)?;
     let json = serde_json::json!({
         "provenance": provenance(),
         "command": command,
@@ -493,8 +486,9 @@ pub fn reliability(args: ReliabilityArgs) -> Result<(), Failure> {
         "lta_star": optimum,
         "coverage": coverage,
     });
-    std::fs::write(
-        args.out.join(format!("{stem}.json")),
+    save(
+        &args.out,
+        &format!("{stem}.json"),
         serde_json::to_string(&json)?,
     )?;
     print!("{md}");

@@ -1,10 +1,10 @@
 //! The procedural maps: the committed benchmark set regenerates byte for byte, and every
 //! generated query meets its contract (valid, reachable, far apart, not in direct sight).
 use cnrrt_core::{Point, SeededRng, Validity};
-use cnrrt_corners::generate::{
+use cnrrt_grid::generate::{
     Density, GeneratorOptions, Scenario, benchmark_set, generate_map, sample_pairs,
-    scenarios_to_json,
 };
+use cnrrt_grid::scenarios::{load_scenarios, scenarios_to_json};
 use cnrrt_grid::{OccupancyGrid, Regions, io};
 use std::path::PathBuf;
 
@@ -38,7 +38,7 @@ fn committed_benchmark_set_regenerates_byte_for_byte() {
     }
     let committed = std::fs::read_to_string(dir.join("scenarios.json")).unwrap();
     assert_eq!(scenarios_to_json(&scenarios), committed);
-    let parsed: Vec<Scenario> = serde_json::from_str(&committed).unwrap();
+    let parsed: Vec<Scenario> = load_scenarios(dir.join("scenarios.json")).unwrap();
     assert_eq!(parsed, scenarios);
     let per_density = |d: Density| parsed.iter().filter(|s| s.density == d).count();
     assert_eq!(Density::ALL.map(per_density), [6, 6, 6]);
@@ -61,8 +61,7 @@ fn assert_query_contract(raw: &OccupancyGrid, start: Point, goal: Point, opts: &
 #[test]
 fn every_fixture_query_meets_the_contract() {
     let dir = fixtures();
-    let text = std::fs::read_to_string(dir.join("scenarios.json")).unwrap();
-    let scenarios: Vec<Scenario> = serde_json::from_str(&text).unwrap();
+    let scenarios: Vec<Scenario> = load_scenarios(dir.join("scenarios.json")).unwrap();
     let opts = GeneratorOptions::default();
     for s in &scenarios {
         let raw = io::load_map(dir.join(&s.map)).unwrap();

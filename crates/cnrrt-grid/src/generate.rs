@@ -8,8 +8,8 @@
 //!
 //! Everything is a function of the seed: [`SeededRng`] for the stream and `libm` for the
 //! trigonometry, so the same seed gives the same map, byte for byte, on any machine.
+use crate::{OccupancyGrid, Regions};
 use cnrrt_core::{Point, SeededRng, Validity};
-use cnrrt_grid::{OccupancyGrid, Regions};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 use std::fmt;
@@ -96,7 +96,7 @@ impl Default for GeneratorOptions {
         Self {
             width: 224,
             height: 224,
-            margin: cnrrt_grid::DEFAULT_MARGIN,
+            margin: crate::DEFAULT_MARGIN,
             min_distance: 0.45 * (224.0f64 * 224.0 * 2.0).sqrt(),
             reject_visible: true,
         }
@@ -163,14 +163,14 @@ pub struct GeneratedMap {
 }
 
 /// Maps tried per call before giving up (each try uses the next part of the seed's stream).
-const MAP_ATTEMPTS: usize = 64;
+pub(crate) const MAP_ATTEMPTS: usize = 64;
 /// Random pairs tried per map.
 const PAIR_ATTEMPTS: usize = 400;
 
 /// A map of `density` for `seed`, with one start–goal pair.
 ///
 /// ```
-/// use cnrrt_corners::generate::{generate_map, Density, GeneratorOptions};
+/// use cnrrt_grid::generate::{generate_map, Density, GeneratorOptions};
 /// let a = generate_map(Density::Medium, 7, &GeneratorOptions::default()).unwrap();
 /// let b = generate_map(Density::Medium, 7, &GeneratorOptions::default()).unwrap();
 /// assert_eq!(a, b);
@@ -184,30 +184,67 @@ pub fn generate_map(
 ) -> Result<GeneratedMap, GenerateError> {
     check_options(options)?;
     let mut rng = SeededRng::new(seed ^ density_salt(density));
-    for _ in 0..MAP_ATTEMPTS {
-        let mut map_rng = rng.fork();
-        let raw = obstacles(density, options.width, options.height, &mut map_rng);
-        let planning = raw
-            .inflate(options.margin)
-            .expect("margin checked by check_options");
-        let mut pair_rng = rng.fork();
-        if let Some((start, goal)) = sample_pairs(&planning, 1, options, &mut pair_rng).pop() {
-            return Ok(GeneratedMap {
-                raw,
-                planning,
-                density,
-                seed,
-                start,
-                goal,
-                margin: options.margin,
-            });
-        }
-    }
-    Err(GenerateError::NoValidPair {
+    let (w, h) = (options.width, options.height);
+    let drawn = draw_with_query(&mut rng, options, |r| Some(obstacles(density, w, h, r)))?;
+    let Drawn {
+        raw,
+        planning,
+        start,
+        goal,
+    } = drawn.ok_or(GenerateError::NoValidPair {
         density,
         min_distance: options.min_distance,
         attempts: MAP_ATTEMPTS,
+    })?;
+    Ok(GeneratedMap {
+        raw,
+        planning,
+        density,
+        seed,
+        start,
+        goal,
+        margin: options.margin,
     })
+}
+
+/// A drawn map and its first query.
+pub(crate) struct Drawn {
+    pub(crate) raw: OccupancyGrid,
+    pub(crate) planning: OccupancyGrid,
+    pub(crate) start: Point,
+    pub(crate) goal: Point,
+}
+
+/// Draws up to [`MAP_ATTEMPTS`] maps with `draw`, each from the next fork of `rng` and its
+/// pairs from the fork after, until one has a query meeting `options`; `None` when none has
+/// one or `draw` has no map. The benchmark maps and the families share this stream layout,
+/// so changing it changes every committed map.
+pub(crate) fn draw_with_query(
+    rng: &mut SeededRng,
+    options: &GeneratorOptions,
+    draw: impl Fn(&mut SeededRng) -> Option<OccupancyGrid>,
+) -> Result<Option<Drawn>, GenerateError> {
+    for _ in 0..MAP_ATTEMPTS {
+        let Some(raw) = draw(&mut rng.fork()) else {
+            break;
+        };
+        let planning = raw
+            .inflate(options.margin)
+            .map_err(|_| GenerateError::InvalidOption {
+                field: "margin",
+                value: options.margin.to_string(),
+                expected: "a finite number of cells >= 0",
+            })?;
+        if let Some((start, goal)) = sample_pairs(&planning, 1, options, &mut rng.fork()).pop() {
+            return Ok(Some(Drawn {
+                raw,
+                planning,
+                start,
+                goal,
+            }));
+        }
+    }
+    Ok(None)
 }
 
 /// Up to `count` distinct start–goal pairs on `planning` meeting `options` (valid,
@@ -216,7 +253,7 @@ pub fn generate_map(
 ///
 /// ```
 /// use cnrrt_core::SeededRng;
-/// use cnrrt_corners::generate::{generate_map, sample_pairs, Density, GeneratorOptions};
+/// use cnrrt_grid::generate::{generate_map, sample_pairs, Density, GeneratorOptions};
 /// let opts = GeneratorOptions::default();
 /// let map = generate_map(Density::Sparse, 1, &opts).unwrap();
 /// let pairs = sample_pairs(&map.planning, 10, &opts, &mut SeededRng::new(5));
@@ -264,7 +301,8 @@ pub fn sample_pairs(
     pairs
 }
 
-fn check_options(o: &GeneratorOptions) -> Result<(), GenerateError> {
+/// Rejects options no map can be made with (size, margin, distance).
+pub(crate) fn check_options(o: &GeneratorOptions) -> Result<(), GenerateError> {
     let bad = |field, value: String, expected| {
         Err(GenerateError::InvalidOption {
             field,
@@ -272,7 +310,7 @@ fn check_options(o: &GeneratorOptions) -> Result<(), GenerateError> {
             expected,
         })
     };
-    if o.width < 8 || o.height < 8 || o.width * o.height > cnrrt_grid::MAX_CELLS {
+    if o.width < 8 || o.height < 8 || o.width * o.height > crate::MAX_CELLS {
         return bad(
             "size",
             format!("{}x{}", o.width, o.height),
@@ -318,12 +356,72 @@ fn obstacles(density: Density, w: usize, h: usize, rng: &mut SeededRng) -> Occup
         let size = rng.uniform(lo, hi) * scale;
         let center = Point::new(rng.uniform(0.0, w as f64), rng.uniform(0.0, h as f64));
         let angle = rng.uniform(0.0, PI);
-        for poly in shape(rng, size) {
-            let placed: Polygon = poly.iter().map(|p| place(p, angle, &center)).collect();
-            fill_polygon(&mut grid, &placed);
-        }
+        let shape = Shape::ALL[rng.index(Shape::ALL.len())];
+        draw_shape(&mut grid, shape, size, center, angle, rng);
     }
     grid
+}
+
+/// The generator's obstacle shapes: two convex kinds and four concave ones.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Shape {
+    /// A rectangle with an aspect ratio up to 1:3 (convex).
+    Rectangle,
+    /// A polygon of 3 to 8 vertices on an ellipse (convex).
+    ConvexPolygon,
+    /// A vertical bar with a foot (concave).
+    L,
+    /// Two uprights on a base (concave).
+    U,
+    /// A top bar on a stem (concave).
+    T,
+    /// A star of 4 to 7 points (concave).
+    Star,
+}
+
+impl Shape {
+    /// All six, in the order the generator indexes them (part of the seeded stream: do not
+    /// reorder).
+    pub const ALL: [Shape; 6] = [
+        Shape::Rectangle,
+        Shape::ConvexPolygon,
+        Shape::L,
+        Shape::U,
+        Shape::T,
+        Shape::Star,
+    ];
+
+    /// Whether every obstacle of this shape is convex.
+    pub fn is_convex(self) -> bool {
+        matches!(self, Shape::Rectangle | Shape::ConvexPolygon)
+    }
+}
+
+/// Occupies one random obstacle of `shape` on `grid`: about `size` cells across, rotated by
+/// `angle` (radians) about `center`; its proportions come from `rng`. A cell is occupied when
+/// its centre lies inside; the parts off the map are clipped.
+///
+/// ```
+/// use cnrrt_core::{Point, SeededRng};
+/// use cnrrt_grid::OccupancyGrid;
+/// use cnrrt_grid::generate::{draw_shape, Shape};
+/// let mut grid = OccupancyGrid::new(64, 64).unwrap();
+/// let mut rng = SeededRng::new(1);
+/// draw_shape(&mut grid, Shape::Star, 30.0, Point::new(32.0, 32.0), 0.3, &mut rng);
+/// assert!(grid.occupied_count() > 100);
+/// ```
+pub fn draw_shape(
+    grid: &mut OccupancyGrid,
+    shape: Shape,
+    size: f64,
+    center: Point,
+    angle: f64,
+    rng: &mut SeededRng,
+) {
+    for poly in shape_of(shape, rng, size) {
+        let placed: Polygon = poly.iter().map(|p| place(p, angle, &center)).collect();
+        fill_polygon(grid, &placed);
+    }
 }
 
 /// Rotate by `angle` and move to `center` (libm trigonometry: the same bits everywhere).
@@ -341,28 +439,20 @@ fn rect(x0: f64, y0: f64, x1: f64, y1: f64) -> Polygon {
     ]
 }
 
-/// One random obstacle around the origin, about `size` cells across, as polygons whose
-/// union is the shape.
-fn shape(rng: &mut SeededRng, size: f64) -> Vec<Polygon> {
-    let kind = rng.index(SHAPE_KINDS);
-    shape_of(kind, rng, size)
-}
-
-/// Rectangle, convex n-gon (convex); L, U, T, star (concave).
-const SHAPE_KINDS: usize = 6;
-
-fn shape_of(kind: usize, rng: &mut SeededRng, size: f64) -> Vec<Polygon> {
+/// One random obstacle of `shape` around the origin, about `size` cells across, as polygons
+/// whose union is the shape.
+fn shape_of(shape: Shape, rng: &mut SeededRng, size: f64) -> Vec<Polygon> {
     let half = size / 2.0;
     // Bar thickness of the concave shapes: thick enough to stay a wall after rasterising.
     let t = (size * rng.uniform(0.22, 0.35)).max(3.0);
-    match kind {
+    match shape {
         // Rotated rectangle (convex), aspect up to 1:3.
-        0 => {
+        Shape::Rectangle => {
             let aspect = rng.uniform(0.33, 1.0);
             vec![rect(-half, -half * aspect, half, half * aspect)]
         }
         // Random convex polygon: 3 to 8 vertices on an ellipse.
-        1 => {
+        Shape::ConvexPolygon => {
             let n = 3 + rng.index(6);
             let squash = rng.uniform(0.5, 1.0);
             // Evenly spread angles with jitter: convex (sorted on an ellipse) and never a sliver.
@@ -379,23 +469,23 @@ fn shape_of(kind: usize, rng: &mut SeededRng, size: f64) -> Vec<Polygon> {
             ]
         }
         // L: a vertical bar and a horizontal foot.
-        2 => vec![
+        Shape::L => vec![
             rect(-half, -half, -half + t, half),
             rect(-half, half - t, half, half),
         ],
         // U: two uprights and a base.
-        3 => vec![
+        Shape::U => vec![
             rect(-half, -half, -half + t, half),
             rect(half - t, -half, half, half),
             rect(-half, half - t, half, half),
         ],
         // T: a top bar and a stem.
-        4 => vec![
+        Shape::T => vec![
             rect(-half, -half, half, -half + t),
             rect(-t / 2.0, -half, t / 2.0, half),
         ],
         // Star-like: alternating outer and inner radii.
-        _ => {
+        Shape::Star => {
             let points = 4 + rng.index(4);
             let inner = rng.uniform(0.35, 0.55);
             let phase = rng.uniform(0.0, PI);
@@ -490,7 +580,7 @@ impl GeneratedMap {
 /// `fixtures/maps/`, file names relative to that folder.
 ///
 /// ```
-/// let set = cnrrt_corners::generate::benchmark_set();
+/// let set = cnrrt_grid::generate::benchmark_set();
 /// assert_eq!(set.len(), 18);
 /// assert_eq!(set[0].2, "sparse/map1.png");
 /// ```
@@ -505,76 +595,9 @@ pub fn benchmark_set() -> Vec<(Density, u64, String)> {
     set
 }
 
-/// `scenarios` as the text of a scenarios file: a JSON array, one compact object per line.
-///
-/// ```
-/// use cnrrt_corners::generate::{scenarios_to_json, Density, Scenario};
-/// let s = Scenario { map: "hard/map1.png".into(), density: Density::Hard,
-///     start: [1.0, 2.0], goal: [3.0, 4.0], margin: 2.0, seed: None };
-/// let text = scenarios_to_json(&[s.clone()]);
-/// assert_eq!(serde_json::from_str::<Vec<Scenario>>(&text).unwrap(), vec![s]);
-/// ```
-pub fn scenarios_to_json<T: Serialize>(scenarios: &[T]) -> String {
-    let lines: Vec<String> = scenarios
-        .iter()
-        .map(|s| serde_json::to_string(s).expect("a scenario always serialises"))
-        .collect();
-    if lines.is_empty() {
-        return "[]\n".to_string();
-    }
-    format!("[\n  {}\n]\n", lines.join(",\n  "))
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::ConvexHull;
-
-    /// Free cells whose centres lie in the convex hull of the occupied cells' centres: none
-    /// for a rasterised convex shape (its hull lies inside the polygon), some for a concave
-    /// one.
-    fn concavity(grid: &OccupancyGrid) -> usize {
-        let occupied: Vec<Point> = (0..grid.height())
-            .flat_map(|r| (0..grid.width()).map(move |c| (r, c)))
-            .filter(|&(r, c)| grid.get(r, c) == Some(true))
-            .map(|(r, c)| OccupancyGrid::cell_center(r, c))
-            .collect();
-        let hull = ConvexHull::new(&occupied);
-        (0..grid.height())
-            .flat_map(|r| (0..grid.width()).map(move |c| (r, c)))
-            .filter(|&(r, c)| grid.get(r, c) == Some(false))
-            .filter(|&(r, c)| hull.contains(&OccupancyGrid::cell_center(r, c)))
-            .count()
-    }
-
-    #[test]
-    fn convex_kinds_are_convex_and_concave_kinds_are_not() {
-        let mut rng = SeededRng::new(9);
-        for trial in 0..20 {
-            for kind in 0..SHAPE_KINDS {
-                let mut grid = OccupancyGrid::new(64, 64).unwrap();
-                let size = rng.uniform(20.0, 36.0);
-                let angle = rng.uniform(0.0, PI);
-                for poly in shape_of(kind, &mut rng, size) {
-                    let placed: Polygon = poly
-                        .iter()
-                        .map(|p| place(p, angle, &Point::new(32.0, 32.0)))
-                        .collect();
-                    fill_polygon(&mut grid, &placed);
-                }
-                assert!(
-                    grid.occupied_count() > 20,
-                    "kind {kind} trial {trial} is tiny"
-                );
-                let holes = concavity(&grid);
-                if kind < 2 {
-                    assert_eq!(holes, 0, "convex kind {kind} trial {trial}");
-                } else {
-                    assert!(holes > 0, "concave kind {kind} trial {trial}");
-                }
-            }
-        }
-    }
 
     #[test]
     fn even_odd_fill_matches_the_polygon() {

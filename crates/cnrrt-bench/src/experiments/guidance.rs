@@ -5,11 +5,12 @@
 //! family, and Convex-Neural RRT*'s success and length under both profiles, with the LTA*
 //! label as the oracle row. For the first model, the frame policies for maps larger than 224
 //! on the Moving AI street maps.
+use super::Failure;
 use crate::reliability::{
     Collection, MaskSource, ReliabilityResult, SetProblem, Variant, collection_problems, median,
     recall_of, run_reliability,
 };
-use crate::{progress_bar, provenance};
+use crate::report::{fmt_value, provenance, save};
 use cnrrt::{FramePolicy, PlannerKind, Predictor, Profile};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -48,8 +49,6 @@ pub struct GuidanceArgs {
     pub out: PathBuf,
 }
 
-type Failure = Box<dyn std::error::Error>;
-
 /// What one fresh process measured: load, then two inferences on the same map.
 #[derive(Clone, Copy, Debug, serde::Serialize, serde::Deserialize)]
 pub struct FreshProcess {
@@ -62,11 +61,11 @@ pub struct FreshProcess {
 }
 
 /// The 224 × 224 query the speed figures use: the first hard fixture.
-fn speed_query() -> Result<cnrrt::Query, Failure> {
+fn speed_query() -> Result<crate::Posed, Failure> {
     crate::fixture_problems(crate::reliability::fixtures_root().join("maps"))?
         .into_iter()
-        .find(|p| p.density == cnrrt::corners::generate::Density::Hard)
-        .map(|p| p.query)
+        .find(|p| p.density == cnrrt::grid::generate::Density::Hard)
+        .map(|p| p.posed)
         .ok_or_else(|| "no hard fixture in fixtures/maps".into())
 }
 
@@ -77,7 +76,7 @@ pub fn first_inference(model: &Path) -> Result<FreshProcess, Failure> {
     let predictor = Predictor::load(model)?;
     let time = || -> Result<f64, Failure> {
         let t = Instant::now();
-        predictor.predict(&q.planning, &q.problem.start, &q.problem.goal)?;
+        predictor.predict(q.planning(), &q.problem.start, &q.problem.goal)?;
         Ok(t.elapsed().as_secs_f64())
     };
     let first_s = time()?;
@@ -196,7 +195,7 @@ fn speed(model: &Path, processes: usize) -> Result<(Speed, Predictor), Failure> 
     let mut warm = Vec::new();
     for _ in 0..40 {
         let t = Instant::now();
-        predictor.predict(&q.planning, &q.problem.start, &q.problem.goal)?;
+        predictor.predict(q.planning(), &q.problem.start, &q.problem.goal)?;
         warm.push(1e3 * t.elapsed().as_secs_f64());
     }
     let fresh = fresh_processes(model, processes)?;
@@ -237,12 +236,8 @@ fn outcome(
         .filter_map(|r| r.ratio)
         .collect();
     let success = mine.iter().filter(|r| r.success).count() as f64 / mine.len().max(1) as f64;
-    let ratio = (!ok.is_empty()).then(|| ok.iter().sum::<f64>() / ok.len() as f64);
+    let ratio = cnrrt::core::mean_std(&ok).map(|(mean, _)| mean);
     (success, ratio)
-}
-
-fn show(v: Option<f64>, digits: usize) -> String {
-    v.map_or("–".into(), |v| format!("{v:.digits$}"))
 }
 
 fn sets_of(problems: &[SetProblem]) -> Vec<String> {
@@ -318,7 +313,8 @@ pub fn guidance(args: GuidanceArgs) -> Result<(), Failure> {
             model.display()
         );
         let (speed, predictor) = speed(model, args.processes)?;
-        let bar = progress_bar(small.len() * variants.len() * args.seeds as usize);
+        let bar =
+            cnrrt_dataset::progress_bar(small.len() * variants.len() * args.seeds as usize, "runs");
         let result = run_reliability(
             &small,
             &variants,
@@ -344,13 +340,13 @@ pub fn guidance(args: GuidanceArgs) -> Result<(), Failure> {
             speed.load_ms,
             speed.warm_ms,
             speed.fresh_first_ms,
-            show(recall_of(&result.coverage, |c| is_fixture(&c.set)), 3),
-            show(recall_of(&result.coverage, |c| is_family(&c.set)), 3),
-            show(worst, 3),
+            fmt_value(recall_of(&result.coverage, |c| is_fixture(&c.set)), 3),
+            fmt_value(recall_of(&result.coverage, |c| is_family(&c.set)), 3),
+            fmt_value(worst, 3),
             100.0 * ps,
-            show(pl, 4),
+            fmt_value(pl, 4),
             100.0 * qs,
-            show(ql, 4),
+            fmt_value(ql, 4),
         )?;
         json.insert(
             model.display().to_string(),
@@ -359,7 +355,8 @@ pub fn guidance(args: GuidanceArgs) -> Result<(), Failure> {
         speeds.push((model.display().to_string(), speed));
         per_model.push(result);
     }
-    let bar = progress_bar(small.len() * variants.len() * args.seeds as usize);
+    let bar =
+        cnrrt_dataset::progress_bar(small.len() * variants.len() * args.seeds as usize, "runs");
     let first = Predictor::load(&args.models[0])?;
     let label = run_reliability(
         &small,
@@ -376,9 +373,9 @@ pub fn guidance(args: GuidanceArgs) -> Result<(), Failure> {
         md,
         "| the LTA* label (oracle) | – | – | 0 | 0 | 1 | 1 (1) | {:.1}% | {} | {:.1}% | {} |",
         100.0 * ps,
-        show(pl, 4),
+        fmt_value(pl, 4),
         100.0 * qs,
-        show(ql, 4)
+        fmt_value(ql, 4)
     )?;
     json.insert("label".into(), serde_json::json!({ "runs": label.runs }));
 
@@ -424,7 +421,7 @@ pub fn guidance(args: GuidanceArgs) -> Result<(), Failure> {
         writeln!(
             md,
             "| {set} | {} | {:.1}% | {:.1}% | {:+.1} | {:.1}% | {:.1}% |",
-            show(recall_of(&model_result.coverage, |c| &c.set == set), 3),
+            fmt_value(recall_of(&model_result.coverage, |c| &c.set == set), 3),
             100.0 * pm,
             100.0 * pla,
             100.0 * (pm - pla),
@@ -473,7 +470,10 @@ pub fn guidance(args: GuidanceArgs) -> Result<(), Failure> {
     let mut frames_json = serde_json::Map::new();
     for &frame in &args.frames {
         let predictor = Predictor::load(&args.models[0])?.with_frame_policy(frame);
-        let bar = progress_bar(large.len() * large_variants.len() * args.seeds as usize);
+        let bar = cnrrt_dataset::progress_bar(
+            large.len() * large_variants.len() * args.seeds as usize,
+            "runs",
+        );
         let result = run_reliability(
             &large,
             &large_variants,
@@ -497,15 +497,15 @@ pub fn guidance(args: GuidanceArgs) -> Result<(), Failure> {
             write!(
                 md,
                 "| {frame} | {set} | {} | {} |",
-                show(recall_of(&result.coverage, |c| &c.set == set), 3),
-                show(inference, 1)
+                fmt_value(recall_of(&result.coverage, |c| &c.set == set), 3),
+                fmt_value(inference, 1)
             )?;
             for v in &large_variants {
                 let (s, _) = outcome(&result, &v.label, here);
                 write!(md, " {:.1}% |", 100.0 * s)?;
             }
             let (_, ratio) = outcome(&result, &large_variants[1].label, here);
-            writeln!(md, " {} |", show(ratio, 4))?;
+            writeln!(md, " {} |", fmt_value(ratio, 4))?;
         }
         frames_json.insert(
             frame.to_string(),
@@ -515,16 +515,13 @@ pub fn guidance(args: GuidanceArgs) -> Result<(), Failure> {
     json.insert("frames".into(), serde_json::Value::Object(frames_json));
     json.insert("command".into(), command.into());
     json.insert("provenance".into(), provenance().into());
-    std::fs::create_dir_all(&args.out)?;
     let stem = match collection {
         Collection::Eval => "guidance",
         Collection::Tune => "guidance-tune",
     };
-    std::fs::write(args.out.join(format!("{stem}.md")), &md)?;
-    std::fs::write(
-        args.out.join(format!("{stem}.json")),
-        serde_json::to_string(&serde_json::Value::Object(json))?,
-    )?;
+    save(&args.out, &format!("{stem}.md"), &md)?;
+    let json = serde_json::to_string(&serde_json::Value::Object(json))?;
+    save(&args.out, &format!("{stem}.json"), json)?;
     print!("{md}");
     Ok(())
 }

@@ -1,8 +1,9 @@
 //! The committed evaluation families (fixtures/families) regenerate exactly from their seeds,
 //! and every query meets the generator's contract, checked with independent tools.
 use cnrrt_core::{Point, Validity};
-use cnrrt_corners::families::{Family, FamilyScenario, city_crop, generate_family_map};
-use cnrrt_corners::generate::{GeneratorOptions, scenarios_to_json};
+use cnrrt_grid::families::{Family, FamilyScenario, city_crop, generate_family_map};
+use cnrrt_grid::generate::GeneratorOptions;
+use cnrrt_grid::scenarios::{load_scenarios, scenarios_to_json};
 use cnrrt_grid::{Regions, io};
 use std::path::PathBuf;
 
@@ -29,7 +30,7 @@ fn committed_families_regenerate_exactly() {
     for family in FAMILIES {
         let dir = root.join("families").join(family.name());
         let text = std::fs::read_to_string(dir.join("scenarios.json")).unwrap();
-        let committed: Vec<FamilyScenario> = serde_json::from_str(&text).unwrap();
+        let committed: Vec<FamilyScenario> = load_scenarios(dir.join("scenarios.json")).unwrap();
         assert_eq!(committed.len(), 20, "{family}");
         let mut regenerated = Vec::new();
         for s in &committed {
@@ -66,8 +67,7 @@ fn committed_queries_meet_the_contract() {
     let opts = GeneratorOptions::default();
     for family in FAMILIES {
         let dir = root.join("families").join(family.name());
-        let text = std::fs::read_to_string(dir.join("scenarios.json")).unwrap();
-        let scenarios: Vec<FamilyScenario> = serde_json::from_str(&text).unwrap();
+        let scenarios: Vec<FamilyScenario> = load_scenarios(dir.join("scenarios.json")).unwrap();
         for s in scenarios {
             let raw = io::load_map(dir.join(&s.map)).unwrap();
             let planning = raw.inflate(s.margin).unwrap();
@@ -85,5 +85,36 @@ fn committed_queries_meet_the_contract() {
                 s.map
             );
         }
+    }
+}
+
+#[test]
+fn unusable_options_are_typed_errors_not_panics() {
+    let city = cnrrt_grid::OccupancyGrid::new(300, 300).unwrap();
+    for bad in [
+        GeneratorOptions {
+            width: 0,
+            ..Default::default()
+        },
+        GeneratorOptions {
+            height: 3,
+            ..Default::default()
+        },
+        GeneratorOptions {
+            margin: f64::NAN,
+            ..Default::default()
+        },
+        GeneratorOptions {
+            min_distance: -1.0,
+            ..Default::default()
+        },
+    ] {
+        for family in Family::SYNTHETIC {
+            assert!(
+                generate_family_map(family, 1, &bad).is_err(),
+                "{family} {bad:?}"
+            );
+        }
+        assert!(city_crop(&city, 1, &bad).is_err(), "{bad:?}");
     }
 }

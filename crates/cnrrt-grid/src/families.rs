@@ -4,9 +4,11 @@
 //!
 //! Like [`crate::generate`], everything is a function of the seed: the same seed gives the
 //! same map, byte for byte, on any machine (the trigonometry is `libm`'s).
-use crate::generate::{GenerateError, GeneratorOptions, sample_pairs};
+use crate::OccupancyGrid;
+use crate::generate::{
+    Drawn, GenerateError, GeneratorOptions, MAP_ATTEMPTS, check_options, draw_with_query,
+};
 use cnrrt_core::{Point, SeededRng};
-use cnrrt_grid::OccupancyGrid;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 use std::fmt;
@@ -91,7 +93,7 @@ impl FromStr for Family {
 }
 
 /// A generated family map with one start–goal query (valid under the margin, reachable, far
-/// apart and out of direct sight, as [`sample_pairs`] draws them).
+/// apart and out of direct sight, as [`crate::generate::sample_pairs`] draws them).
 #[derive(Clone, Debug, PartialEq)]
 pub struct FamilyMap {
     /// The raw obstacles.
@@ -141,14 +143,12 @@ impl FamilyMap {
     }
 }
 
-const ATTEMPTS: usize = 64;
-
 /// A map of a synthetic `family` for `seed` (224×224 with [`GeneratorOptions::default`]).
 /// [`Family::CityCrop`] needs a source map: use [`city_crop`].
 ///
 /// ```
-/// use cnrrt_corners::families::{generate_family_map, Family};
-/// use cnrrt_corners::generate::GeneratorOptions;
+/// use cnrrt_grid::families::{generate_family_map, Family};
+/// use cnrrt_grid::generate::GeneratorOptions;
 /// let opts = GeneratorOptions::default();
 /// let a = generate_family_map(Family::Maze, 3, &opts).unwrap();
 /// assert_eq!(a, generate_family_map(Family::Maze, 3, &opts).unwrap());
@@ -160,6 +160,7 @@ pub fn generate_family_map(
     seed: u64,
     options: &GeneratorOptions,
 ) -> Result<FamilyMap, GenerateError> {
+    check_options(options)?;
     let (w, h) = (options.width, options.height);
     let draw = |rng: &mut SeededRng| match family {
         Family::ThinWalls => Some(thin_walls(w, h, rng)),
@@ -183,8 +184,8 @@ pub fn generate_family_map(
 /// one query. The source must be at least that large.
 ///
 /// ```
-/// use cnrrt_corners::families::{city_crop, Family};
-/// use cnrrt_corners::generate::GeneratorOptions;
+/// use cnrrt_grid::families::{city_crop, Family};
+/// use cnrrt_grid::generate::GeneratorOptions;
 /// use cnrrt_grid::OccupancyGrid;
 /// let city = OccupancyGrid::from_fn(256, 256, |r, c| r % 40 < 8 && c % 50 > 30).unwrap();
 /// let m = city_crop(&city, 9, &GeneratorOptions::default()).unwrap();
@@ -195,6 +196,7 @@ pub fn city_crop(
     seed: u64,
     options: &GeneratorOptions,
 ) -> Result<FamilyMap, GenerateError> {
+    check_options(options)?;
     let (w, h) = (options.width, options.height);
     if source.width() < w || source.height() < h {
         return Err(GenerateError::InvalidOption {
@@ -236,33 +238,24 @@ fn pick_query(
     rng: &mut SeededRng,
     draw: impl Fn(&mut SeededRng) -> Option<OccupancyGrid>,
 ) -> Result<FamilyMap, GenerateError> {
-    for _ in 0..ATTEMPTS {
-        let Some(raw) = draw(&mut rng.fork()) else {
-            break;
-        };
-        let planning = raw
-            .inflate(options.margin)
-            .map_err(|_| GenerateError::InvalidOption {
-                field: "margin",
-                value: options.margin.to_string(),
-                expected: "a finite number of cells >= 0",
-            })?;
-        if let Some((start, goal)) = sample_pairs(&planning, 1, options, &mut rng.fork()).pop() {
-            return Ok(FamilyMap {
-                raw,
-                planning,
-                family,
-                seed,
-                start,
-                goal,
-                margin: options.margin,
-            });
-        }
-    }
-    Err(GenerateError::NoFamilyPair {
+    let Drawn {
+        raw,
+        planning,
+        start,
+        goal,
+    } = draw_with_query(rng, options, draw)?.ok_or(GenerateError::NoFamilyPair {
         family: family.name(),
         min_distance: options.min_distance,
-        attempts: ATTEMPTS,
+        attempts: MAP_ATTEMPTS,
+    })?;
+    Ok(FamilyMap {
+        raw,
+        planning,
+        family,
+        seed,
+        start,
+        goal,
+        margin: options.margin,
     })
 }
 
@@ -578,7 +571,7 @@ mod tests {
                 assert!(m.planning.is_valid_point(&m.goal), "{family} {seed}");
                 assert!((m.goal - m.start).norm() >= opts.min_distance);
                 assert!(!m.planning.is_valid_segment(&m.start, &m.goal));
-                let regions = cnrrt_grid::Regions::new(&m.planning);
+                let regions = crate::Regions::new(&m.planning);
                 let cell = |p: &Point| m.planning.cell_of(p).unwrap();
                 assert!(regions.connected(cell(&m.start), cell(&m.goal)));
             }
