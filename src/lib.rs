@@ -38,7 +38,7 @@ pub use connect::{Connected, NeuralConnect, neural_connect};
 pub use models::load_predictor;
 pub use plan::{Guidance, Plan, PlanOptions};
 pub use planners::{PlanError, PlannerKind, Region, RescueRegion, SamplerOptions};
-pub use prepared::{PreparedMap, Query};
+pub use prepared::{Preparation, PreparedMap, Query};
 pub use profile::{PracticalSettings, Profile, REFERENCE_DIAGONAL};
 pub use region::{DEFAULT_CORNER_RADIUS, dilate_mask};
 

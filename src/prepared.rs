@@ -4,7 +4,7 @@ use crate::PlanError;
 use crate::core::{Point, Problem, ProblemError, Validity};
 use crate::corners::Cell;
 use crate::grid::OccupancyGrid;
-use stand_in::PreparedLta;
+use crate::lta::PreparedLta;
 use std::time::{Duration, Instant};
 
 /// A start and a goal in the coordinates of docs/conventions.md (`x` along the columns, `y`
@@ -63,13 +63,48 @@ const _: () = {
     shared::<PreparedMap>();
 };
 
+/// How much of a map [`PreparedMap::with_preparation`] prepares.
+///
+/// ```
+/// use cnrrt::{Preparation, PreparedMap, grid::OccupancyGrid};
+/// assert_eq!(Preparation::default(), Preparation::Full);
+/// let raw = OccupancyGrid::from_fn(40, 30, |r, c| (15..25).contains(&c) && r < 20).unwrap();
+/// let light = PreparedMap::with_preparation(raw.clone(), 1.0, Preparation::Light).unwrap();
+/// assert_eq!(light.lta().edge_count(), 0);
+/// assert!(PreparedMap::new(raw, 1.0).unwrap().lta().edge_count() > 0);
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Preparation {
+    /// Everything worth reusing, LTA*'s corner visibility graph and landmark distances
+    /// included: for a map that answers many queries (its cost is quadratic in the corners,
+    /// about 16 ms on a 224² fixture and 1.7 s on a 1024² street map; docs/decisions.md).
+    #[default]
+    Full,
+    /// The inflated grid and the corners only; LTA* then runs its one-shot search on them.
+    /// For one query or a handful (`cnrrt plan`): the same answers, no quadratic step.
+    Light,
+}
+
 impl PreparedMap {
     /// Inflates `raw` by `margin` cells (`r_c`), extracts the convex corners and prepares
-    /// LTA*. A margin that is negative or not finite is a [`PlanError::Grid`].
+    /// LTA* fully ([`Preparation::Full`]). A margin that is negative or not finite is a
+    /// [`PlanError::Grid`].
     pub fn new(raw: OccupancyGrid, margin: f64) -> Result<Self, PlanError> {
+        Self::with_preparation(raw, margin, Preparation::Full)
+    }
+
+    /// [`PreparedMap::new`], preparing as much as `preparation` says.
+    pub fn with_preparation(
+        raw: OccupancyGrid,
+        margin: f64,
+        preparation: Preparation,
+    ) -> Result<Self, PlanError> {
         let started = Instant::now();
         let planning = raw.inflate(margin)?;
-        let lta = PreparedLta::new(planning);
+        let lta = match preparation {
+            Preparation::Full => PreparedLta::new(planning),
+            Preparation::Light => PreparedLta::without_graph(planning),
+        };
         Ok(Self {
             raw,
             margin,
@@ -134,33 +169,5 @@ impl PreparedMap {
             }
         }
         Ok(problem)
-    }
-}
-
-// Until cnrrt-lta's prepared search lands: the same interface over the one-shot search.
-mod stand_in {
-    use crate::core::{ConfigError, Problem};
-    use crate::corners::{Cell, convex_corners};
-    use crate::grid::OccupancyGrid;
-    use crate::lta::LtaSolution;
-    #[derive(Debug)]
-    pub struct PreparedLta {
-        grid: OccupancyGrid,
-        corners: Vec<Cell>,
-    }
-    impl PreparedLta {
-        pub fn new(grid: OccupancyGrid) -> Self {
-            let corners = convex_corners(&grid);
-            Self { grid, corners }
-        }
-        pub fn grid(&self) -> &OccupancyGrid {
-            &self.grid
-        }
-        pub fn corners(&self) -> &[Cell] {
-            &self.corners
-        }
-        pub fn search(&self, problem: &Problem) -> Result<LtaSolution, ConfigError> {
-            crate::lta::lta_star_with_corners(&self.grid, &self.corners, problem)
-        }
     }
 }

@@ -180,3 +180,36 @@ fn a_plan_returns_the_region_and_the_corner_sets_it_sampled() {
         assert!(neural.partition.is_none() && neural.mask.is_some());
     }
 }
+
+#[test]
+fn a_light_preparation_answers_as_a_full_one() {
+    use cnrrt::Preparation;
+    for (i, density) in Density::ALL.into_iter().enumerate() {
+        let (raw, margin, queries) = map_and_queries(density, 75_000 + i as u64, 4);
+        let full = PreparedMap::new(raw.clone(), margin).unwrap();
+        let light = PreparedMap::with_preparation(raw, margin, Preparation::Light).unwrap();
+        assert_eq!(light.corners(), full.corners());
+        assert!(light.lta().edge_count() == 0 && full.lta().edge_count() > 0);
+        for (j, query) in queries.iter().enumerate() {
+            let mask = oracle(&full, query);
+            for kind in PlannerKind::ALL {
+                let options = PlanOptions::practical(j as u64);
+                let run = |map: &PreparedMap| {
+                    let plan = map.plan(kind, query, Guidance::Mask(&mask), &options);
+                    plan.unwrap().solution
+                };
+                let (a, b) = (run(&full), run(&light));
+                if kind == PlannerKind::LtaStar {
+                    // Two engines, one optimum (a tie may pick another path of its length).
+                    assert_eq!(a.is_success(), b.is_success());
+                    assert!(
+                        (a.length - b.length).abs() <= 1e-9 * a.length.max(1.0) || !a.is_success()
+                    );
+                } else {
+                    // The same corners and grid: the samplers see the same sets.
+                    assert_eq!(a.path, b.path, "{kind} on {density} query {j}");
+                }
+            }
+        }
+    }
+}

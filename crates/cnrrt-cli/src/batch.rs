@@ -69,7 +69,7 @@ pub fn run(args: &PlanArgs, scen: &Path, threads: usize) -> Result<Vec<String>, 
         return Err(Failure("--threads 0: expected at least 1".into()));
     }
     let started = Instant::now();
-    let mut session = Session::prepare(args, false)?;
+    let mut session = Session::prepare(args, cnrrt::Preparation::Full, false)?;
     let prepare_s = started.elapsed().as_secs_f64();
     let queries = load_queries(scen, session.map.raw().width(), session.map.raw().height())?;
     let loading = Instant::now();

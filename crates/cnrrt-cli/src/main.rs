@@ -370,7 +370,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
             svg,
             json,
         } => {
-            let mut session = Session::prepare(&args, svg.is_some())?;
+            let mut session = Session::prepare(&args, cnrrt::Preparation::Light, svg.is_some())?;
             let query = cnrrt::Query::from_xy(start, goal);
             // A bad start or goal is reported before the options, the mask or the model.
             session.map.problem(&query)?;

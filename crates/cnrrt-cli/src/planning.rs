@@ -3,7 +3,7 @@
 use crate::Failure;
 use cnrrt::Query;
 use cnrrt::grid::{DEFAULT_MARGIN, Mask};
-use cnrrt::{Guidance, Plan, PlanOptions, PlannerKind, PreparedMap, Profile};
+use cnrrt::{Guidance, Plan, PlanOptions, PlannerKind, Preparation, PreparedMap, Profile};
 use cnrrt::{RescueRegion, SamplerOptions};
 use std::path::{Path, PathBuf};
 
@@ -104,12 +104,17 @@ pub struct Session<'a> {
 }
 
 impl<'a> Session<'a> {
-    /// Loads and prepares the map (inflation, corners, LTA*'s structures).
-    pub fn prepare(args: &'a PlanArgs, record_tree: bool) -> Result<Self, Failure> {
+    /// Loads and prepares the map: fully for many queries (`batch`), lightly for one
+    /// (`plan`, which would not earn back LTA*'s quadratic preparation).
+    pub fn prepare(
+        args: &'a PlanArgs,
+        preparation: Preparation,
+        record_tree: bool,
+    ) -> Result<Self, Failure> {
         let raw = cnrrt::grid::io::load_map(&args.map)?;
         Ok(Self {
             args,
-            map: PreparedMap::new(raw, args.margin)?,
+            map: PreparedMap::with_preparation(raw, args.margin, preparation)?,
             source: Source::None,
             record_tree,
         })

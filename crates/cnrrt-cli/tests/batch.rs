@@ -15,12 +15,17 @@ fn lines(out: &std::process::Output) -> Vec<Value> {
         .collect()
 }
 
-/// Every field but the times, which differ from run to run.
+/// Every field but the times, which differ from run to run, and LTA*'s node count: `batch`
+/// prepares the map fully and `plan` lightly, so LTA* runs its prepared search in one and its
+/// one-shot search in the other (the same path, other expansions).
 fn timeless(mut v: Value) -> Value {
     let o = v.as_object_mut().unwrap();
     o.remove("time_s");
     o.remove("inference_s");
     o.remove("query");
+    if o["planner"] == "lta-star" {
+        o.remove("iterations");
+    }
     v
 }
 

@@ -19,7 +19,3 @@ mod partition;
 
 pub use detect::{Cell, convex_corners, convex_corners_into, is_convex_corner};
 pub use partition::{ConvexHull, CornerPartition, partition_corners, partition_points};
-
-// The map generator moved to cnrrt-grid (it uses no corner code); these paths stay while
-// cnrrt-lta's test and bench, under another change, still name `cnrrt_corners::generate`.
-pub use cnrrt_grid::{families, generate};

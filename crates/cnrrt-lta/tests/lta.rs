@@ -1,98 +1,22 @@
 //! LTA* against the full visibility-graph search, and the path's own guarantees.
+mod common;
+
 use cnrrt_core::{Point, Problem, SeededRng};
 use cnrrt_corners::convex_corners;
-use cnrrt_corners::generate::{Density, GeneratorOptions, Scenario, generate_map, sample_pairs};
-use cnrrt_grid::{OccupancyGrid, Regions, io, reference};
-use cnrrt_lta::{LtaSolution, VisibilityGraph, lta_star, lta_star_with_corners};
-use std::path::PathBuf;
-
-fn fixtures() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/maps")
-}
-
-/// Every guarantee of one LTA* answer, checked independently of the search.
-fn check(
-    grid: &OccupancyGrid,
-    problem: &Problem,
-    lta: &LtaSolution,
-    full: &LtaSolution,
-    what: &str,
-) {
-    let (a, b) = (&lta.solution, &full.solution);
-    if lta.grid_fallback {
-        // The corners do not connect the ends: the graph has no path, LTA* the grid's.
-        assert!(
-            !b.is_success(),
-            "{what}: fallback although the graph has a path"
-        );
-        assert!(a.is_success(), "{what}: fallback without a path");
-        assert!(
-            reference::is_valid_path_brute_force(grid, &a.path),
-            "{what}: invalid fallback path"
-        );
-        assert_eq!(a.path.first(), Some(&problem.start), "{what}");
-        assert_eq!(a.path.last(), Some(&problem.goal), "{what}");
-        return;
-    }
-    assert_eq!(a.is_success(), b.is_success(), "{what}: success differs");
-    if !a.is_success() {
-        return;
-    }
-    assert!(
-        (a.length - b.length).abs() <= 1e-9 * b.length.max(1.0),
-        "{what}: LTA* {} vs graph {}",
-        a.length,
-        b.length
-    );
-    let p = &a.path;
-    assert_eq!(p.first(), Some(&problem.start), "{what}");
-    assert_eq!(p.last(), Some(&problem.goal), "{what}");
-    assert!(
-        reference::is_valid_path_brute_force(grid, p),
-        "{what}: invalid segment"
-    );
-    assert!(
-        a.length >= problem.straight_line_distance() - 1e-12,
-        "{what}"
-    );
-    // Taut: no intermediate waypoint can be dropped.
-    for i in 1..p.len().saturating_sub(1) {
-        assert!(
-            !reference::is_valid_segment_brute_force(grid, &p[i - 1], &p[i + 1]),
-            "{what}: waypoint {i} removable"
-        );
-    }
-    // Waypoints are corners.
-    let corners = convex_corners(grid);
-    for w in lta.waypoints() {
-        assert!(
-            corners.iter().any(|c| c.point() == *w),
-            "{what}: {w:?} is not a corner"
-        );
-    }
-}
+use cnrrt_grid::generate::{Density, GeneratorOptions, generate_map, sample_pairs};
+use cnrrt_grid::{OccupancyGrid, Regions};
+use cnrrt_lta::{VisibilityGraph, lta_star, lta_star_with_corners};
+use common::{check, fixture_problems};
 
 #[test]
 fn lta_star_equals_the_full_graph_on_every_fixture() {
-    let text = std::fs::read_to_string(fixtures().join("scenarios.json")).unwrap();
-    let scenarios: Vec<Scenario> = serde_json::from_str(&text).unwrap();
-    for s in &scenarios {
-        let grid = io::load_map(fixtures().join(&s.map))
-            .unwrap()
-            .inflate(s.margin)
-            .unwrap();
-        let problem = Problem::new(
-            Point::new(s.start[0], s.start[1]),
-            Point::new(s.goal[0], s.goal[1]),
-            grid.bounds(),
-        )
-        .unwrap();
+    for (name, grid, problem) in fixture_problems() {
         let lta = lta_star(&grid, &problem).unwrap();
         let full = VisibilityGraph::new(&grid, &problem)
             .unwrap()
             .shortest_path();
-        assert!(lta.solution.is_success(), "{}", s.map);
-        check(&grid, &problem, &lta, &full, &s.map);
+        assert!(lta.solution.is_success(), "{name}");
+        check(&grid, &problem, &lta, &full, &name);
     }
 }
 

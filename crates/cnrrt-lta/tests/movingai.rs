@@ -2,7 +2,7 @@
 use cnrrt_core::{Point, Problem};
 use cnrrt_corners::convex_corners;
 use cnrrt_grid::{io, reference};
-use cnrrt_lta::lta_star_with_corners;
+use cnrrt_lta::{PreparedLta, VisibilityGraph, lta_star_with_corners};
 use std::path::PathBuf;
 
 fn data() -> PathBuf {
@@ -59,4 +59,38 @@ fn any_angle_lengths_beat_the_octile_optima() {
         mean < 0.97,
         "mean ratio {mean}: not several percent shorter"
     );
+}
+
+/// A prepared street map answers its scenarios with the optimum: the full visibility graph's
+/// length on a few (it costs a check per pair of 2 284 corners each), one-shot LTA*'s —
+/// itself tested against the graph — on the rest.
+#[test]
+fn a_prepared_street_map_finds_the_optimum() {
+    let dir = data();
+    let grid = io::load_movingai_map(dir.join("Berlin_0_256.map")).unwrap();
+    let scen = io::load_scen(dir.join("Berlin_0_256.map.scen")).unwrap();
+    let map = PreparedLta::new(grid);
+    let grid = map.grid();
+    for (k, s) in scen.iter().step_by(37).enumerate() {
+        let start = Point::new(s.start.0 as f64, s.start.1 as f64);
+        let goal = Point::new(s.goal.0 as f64, s.goal.1 as f64);
+        let problem = Problem::new(start, goal, grid.bounds()).unwrap();
+        let prepared = map.search(&problem).unwrap();
+        let reference = if k % 10 == 0 {
+            VisibilityGraph::with_corners(grid, map.corners(), &problem)
+                .unwrap()
+                .shortest_path()
+        } else {
+            lta_star_with_corners(grid, map.corners(), &problem).unwrap()
+        };
+        let (a, b) = (prepared.solution.length, reference.solution.length);
+        assert!(
+            (a - b).abs() <= 1e-9 * b.max(1.0),
+            "{start:?}->{goal:?}: prepared {a} vs {b}"
+        );
+        assert!(reference::is_valid_path_brute_force(
+            grid,
+            &prepared.solution.path
+        ));
+    }
 }
