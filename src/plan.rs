@@ -1,16 +1,18 @@
 //! The one plan call: a planner, a query, its guidance and one options value, on a
 //! [`PreparedMap`]; the answer carries what the planner planned with.
+use crate::SamplerOptions;
 use crate::core::{
     ConfigError, ConvexHybrid, CornerSets, Informed, Jitter, Mixture, Neural, NeuralInformed,
     Point, Problem, Rescue, RrtStar, RrtStarConfig, Sampler, Solution, Uniform,
 };
 use crate::corners::{CornerPartition, partition_corners};
+#[cfg(feature = "neural")]
+use crate::dilate_mask;
 use crate::grid::{Mask, OccupancyGrid};
 #[cfg(feature = "neural")]
 use crate::{NeuralConnect, Noise, Prediction, Predictor};
 use crate::{PlanError, PlannerKind, Profile, Region, RescueRegion};
 use crate::{PreparedMap, Query};
-use crate::{SamplerOptions, dilate_mask};
 use std::time::{Duration, Instant};
 
 /// Where a learned planner's predicted region comes from ([`PlannerKind::region`] says which
@@ -310,7 +312,7 @@ impl PreparedMap {
     ///     let plan = map.plan(kind, &query, Guidance::Prediction(&prediction), &PlanOptions::default())?;
     ///     println!("{kind}: {}", plan.solution.length);
     /// }
-    /// # Ok::<(), cnrrt::PlanError>(())
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
     /// ```
     #[cfg(feature = "neural")]
     pub fn predict(&self, predictor: &Predictor, query: &Query) -> Result<Prediction, PlanError> {
@@ -334,7 +336,7 @@ impl PreparedMap {
     ///     let options = PlanOptions::practical(seed);
     ///     map.plan(kind, &query, Guidance::Prediction(&joined), &options)?;
     /// }
-    /// # Ok::<(), cnrrt::PlanError>(())
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
     /// ```
     #[cfg(feature = "neural")]
     pub fn predict_for(
