@@ -8,7 +8,7 @@ use cnrrt::Query;
 use cnrrt::core::{Point, SeededRng, Solution};
 use cnrrt::grid::generate::{GeneratorOptions, sample_pairs};
 use cnrrt::grid::{OccupancyGrid, io};
-use cnrrt::{Guidance, PlanOptions, PlannerKind, Predictor, PreparedMap};
+use cnrrt::{Guidance, PlanOptions, PlannerKind, Preparation, Predictor, PreparedMap};
 use std::fmt::Write as _;
 use std::path::Path;
 use std::time::{Duration, Instant};
@@ -65,6 +65,7 @@ struct Row {
     prepared: Vec<f64>,
     solved: usize,
     identical: usize,
+    same_length: usize,
 }
 
 fn plan_once(
@@ -97,7 +98,7 @@ pub fn many_queries(
     writeln!(md, "Machine: {}.  ", provenance())?;
     writeln!(
         md,
-        "Each planner answers the same queries twice, one at a time, under the practical profile (the default) with the query's index as its seed and the shipped model ({}) loaded once:\n\n- **one-shot**: `PreparedMap::new` for every query, then the plan: the map is inflated, its corners extracted and LTA*'s structures built again each time, as every call did before the prepared map existed;\n- **prepared**: one `PreparedMap` for all the queries, then the plans.\n\nTimes are wall-clock milliseconds per query, medians over the queries; the one-shot figure includes the preparation, the prepared one does not (it is reported once, above each table). A command-line call (`cnrrt plan`) also loads the model each time: {load:.1} ms for this model here, measured below; `cnrrt batch` loads it once. \"Same answers\" counts the queries whose path is identical both ways.\n",
+        "Each planner answers the same queries twice, one at a time, under the practical profile (the default) with the query's index as its seed and the shipped model ({}) loaded once:\n\n- **one-shot**: `PreparedMap::with_preparation(raw, margin, Preparation::Light)` for every query, then the plan: the map is inflated and its corners extracted again each time and LTA* runs its one-shot search, as every call did before the prepared map existed and as `cnrrt plan` does;\n- **prepared**: one `PreparedMap::new` (full preparation: LTA*'s corner visibility graph and landmark heuristic too) for all the queries, then the plans.\n\nTimes are wall-clock milliseconds per query, medians over the queries; the one-shot figure includes the preparation, the prepared one does not (it is reported once, above each table). A command-line call (`cnrrt plan`) also loads the model each time: {load:.1} ms for this model here, measured below; `cnrrt batch` loads it once. \"Same path\" counts the queries whose path is identical both ways, \"same length\" those whose length is (within 1e-9 cells: an exact planner may break a tie between equally short paths differently). The build is `--release`, whose overflow checks stay on for the workspace's crates (docs/decisions.md).\n",
         predictor.name(),
         load = model_load_ms(model)?
     )?;
@@ -118,9 +119,9 @@ pub fn many_queries(
         )?;
         writeln!(
             md,
-            "| planner | solved | one-shot (ms/query) | prepared (ms/query) | saved per query (ms) | speed-up | one-shot total (s) | prepared total (s) | same answers |"
+            "| planner | solved | one-shot (ms/query) | prepared (ms/query) | saved per query (ms) | speed-up | one-shot total (s) | prepared total (s) | same path | same length |"
         )?;
-        writeln!(md, "|---|---|---|---|---|---|---|---|---|")?;
+        writeln!(md, "|---|---|---|---|---|---|---|---|---|---|")?;
         for &kind in &w.planners {
             let row = measure(&w, &map, kind, &predictor)?;
             eprintln!("{}: {kind} done", w.name);
@@ -131,7 +132,7 @@ pub fn many_queries(
             let total = |v: &[f64]| v.iter().sum::<f64>() / 1e3;
             writeln!(
                 md,
-                "| {} | {}/{} | {a:.3} | {b:.3} | {:.3} | {:.2}× | {:.2} | {:.2} | {}/{} |",
+                "| {} | {}/{} | {a:.3} | {b:.3} | {:.3} | {:.2}× | {:.2} | {:.2} | {}/{} | {}/{} |",
                 row.planner,
                 row.solved,
                 w.queries.len(),
@@ -140,6 +141,8 @@ pub fn many_queries(
                 total(&row.one_shot),
                 total(&row.prepared),
                 row.identical,
+                w.queries.len(),
+                row.same_length,
                 w.queries.len()
             )?;
         }
@@ -162,11 +165,14 @@ fn measure(
         prepared: Vec::with_capacity(w.queries.len()),
         solved: 0,
         identical: 0,
+        same_length: 0,
     };
     for (i, query) in w.queries.iter().enumerate() {
         let seed = i as u64;
         let started = Instant::now();
-        let fresh = PreparedMap::new(w.raw.clone(), w.margin)?;
+        // One query's preparation, as `cnrrt plan` does it: inflation and corners, no
+        // quadratic LTA* step (LTA* then runs its one-shot search).
+        let fresh = PreparedMap::with_preparation(w.raw.clone(), w.margin, Preparation::Light)?;
         let alone = plan_once(&fresh, kind, query, predictor, seed)?;
         row.one_shot.push(ms(started.elapsed()));
         let started = Instant::now();
@@ -174,6 +180,9 @@ fn measure(
         row.prepared.push(ms(started.elapsed()));
         row.solved += usize::from(shared.is_success());
         row.identical += usize::from(alone.path == shared.path);
+        // Exact planners may break a tie between equally short paths differently.
+        let same = alone.length == shared.length || (alone.length - shared.length).abs() <= 1e-9;
+        row.same_length += usize::from(same);
     }
     Ok(row)
 }
