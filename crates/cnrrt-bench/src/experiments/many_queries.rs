@@ -8,7 +8,7 @@ use cnrrt::Query;
 use cnrrt::core::{Point, SeededRng, Solution};
 use cnrrt::grid::generate::{GeneratorOptions, sample_pairs};
 use cnrrt::grid::{OccupancyGrid, io};
-use cnrrt::{Guidance, PlanOptions, PlannerKind, Preparation, Predictor, PreparedMap};
+use cnrrt::{Guidance, PlanOptions, PlannerKind, Predictor, Preparation, PreparedMap};
 use std::fmt::Write as _;
 use std::path::Path;
 use std::time::{Duration, Instant};

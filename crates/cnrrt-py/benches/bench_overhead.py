@@ -1,0 +1,363 @@
+#!/usr/bin/env python3
+"""What calling cnrrt from Python costs, and whether planning releases the GIL (issue 18).
+
+    .venv/bin/python crates/cnrrt-py/benches/bench_overhead.py [--out FILE.md]
+
+Run from anywhere inside the repository (or pass --root). Three parts, each printed as a
+markdown table with the parameters it used:
+
+(a) Per-call overhead of Python over Rust: `Map.plan(..., "lta-star")` on a tiny map (the
+    start in sight of the goal, so the Rust query is about a microsecond), wall time of each
+    call minus the Rust-reported `PlanResult.time`; likewise `Map.lta_star` against
+    `Labels.time`; and trivially cheap calls (`Map.width`, `Map.encode` on the tiny map)
+    next to a pure-Python attribute read and function call. Medians over many calls. Issue
+    18's target: overhead <= 20 us per call.
+(b) LTA* and Convex-Neural RRT* per-query medians from Python on the fixture maps
+    (fixtures/maps/scenarios.json), each map prepared once (`cnrrt.Map`), the model loaded
+    once: Python wall time, the Rust time of the same calls, and, when the `cnrrt` binary is
+    built, `cnrrt batch`'s own per-query time_s for the same queries (the Rust figure).
+(c) GIL release: a fixed, seeded list of queries on one prepared Map, planned serially and
+    by a ThreadPoolExecutor; wall times and speed-up (the results are checked to be equal).
+
+This is a benchmark, not a test: it asserts nothing about time.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+from typing import Dict, List, Optional, Sequence, Tuple
+
+import numpy as np
+
+import cnrrt
+
+NS = 1e-9
+
+
+def find_root(given: Optional[str]) -> Path:
+    if given:
+        return Path(given).resolve()
+    for start in (Path(__file__).resolve(), Path.cwd().resolve()):
+        for d in [start, *start.parents]:
+            if (d / "fixtures" / "maps" / "scenarios.json").is_file():
+                return d
+    sys.exit("error: the repository root (with fixtures/maps/scenarios.json) was not found; pass --root")
+
+
+def find_cli(root: Path, given: Optional[str]) -> Optional[Path]:
+    candidates = [Path(given)] if given else []
+    if os.environ.get("CNRRT_BIN"):
+        candidates.append(Path(os.environ["CNRRT_BIN"]))
+    if os.environ.get("CARGO_TARGET_DIR"):
+        candidates.append(Path(os.environ["CARGO_TARGET_DIR"]) / "release" / "cnrrt")
+    candidates.append(root / "target" / "release" / "cnrrt")
+    return next((c for c in candidates if c.is_file() and os.access(c, os.X_OK)), None)
+
+
+def model_path() -> str:
+    try:
+        return cnrrt.find_model()
+    except cnrrt.ModelError as e:
+        return f"none found ({e})"
+
+
+def us(seconds: float) -> str:
+    return f"{seconds * 1e6:.2f}"
+
+
+def ms(seconds: float) -> str:
+    return f"{seconds * 1e3:.3f}"
+
+
+def median(xs: Sequence[float]) -> float:
+    return statistics.median(xs) if xs else float("nan")
+
+
+def table(header: Sequence[str], rows: Sequence[Sequence[str]]) -> str:
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    lines += ["| " + " | ".join(str(c) for c in row) + " |" for row in rows]
+    return "\n".join(lines)
+
+
+# ---------------------------------------------------------------------------------------------
+# (a) per-call overhead
+
+
+def per_call(fn, calls: int) -> Tuple[List[float], list]:
+    """Wall seconds of each call and its results."""
+    walls, results = [], []
+    clock = time.perf_counter_ns
+    for _ in range(calls):
+        t0 = clock()
+        r = fn()
+        t1 = clock()
+        walls.append((t1 - t0) * NS)
+        results.append(r)
+    return walls, results
+
+
+def per_call_batched(fn, calls: int, batch: int = 1000) -> List[float]:
+    """Seconds per call, each figure the mean over a batch of `batch` calls (for calls that
+    take less than the clock's own resolution)."""
+    out = []
+    clock = time.perf_counter_ns
+    for _ in range(max(1, calls // batch)):
+        t0 = clock()
+        for _ in range(batch):
+            fn()
+        out.append((clock() - t0) * NS / batch)
+    return out
+
+
+def overhead_part(calls: int) -> Tuple[str, Dict[str, float]]:
+    side = 8
+    grid = np.zeros((side, side), dtype=bool)
+    m = cnrrt.Map(grid, 0.0)
+    start, goal = (1.0, 1.0), (6.0, 6.0)
+    plan = lambda: m.plan(start, goal, "lta-star")  # noqa: E731
+    labels = lambda: m.lta_star(start, goal)  # noqa: E731
+    for _ in range(min(2000, calls)):  # warm-up
+        plan()
+    rows, figures = [], {}
+    for name, fn in (("Map.plan(start, goal, \"lta-star\")", plan), ("Map.lta_star(start, goal)", labels)):
+        walls, results = per_call(fn, calls)
+        rust = [getattr(r, "call_time", r.time) for r in results]
+        over = [w - t for w, t in zip(walls, rust)]
+        rows.append([name, us(median(walls)), us(median(rust)), us(median(over)),
+                     us(np.percentile(over, 90))])  # fmt: skip
+        figures[name] = median(over)
+
+    class Plain:
+        width = side
+
+    plain = Plain()
+
+    def noop():
+        return None
+
+    cheap = [
+        ("Map.width (a getter)", lambda: m.width),
+        ("Map.encode(start, goal), 8x8", lambda: m.encode(start, goal)),
+        ("Python: attribute read", lambda: plain.width),
+        ("Python: call of an empty function", noop),
+        ("time.perf_counter_ns() (the clock)", time.perf_counter_ns),
+    ]
+    cheap_rows = [[name, us(median(per_call_batched(fn, calls)))] for name, fn in cheap]
+    text = "\n\n".join(
+        [
+            f"### (a) Per-call overhead of Python over Rust ({side}x{side} map, margin 0, start {start}, "
+            f"goal {goal} in sight; {calls} calls each, medians)",
+            table(["call", "wall (us)", "Rust time (us)", "overhead (us)", "overhead p90 (us)"], rows),
+            f"Overhead = the call's wall time in Python minus the Rust-reported time of the same call "
+            f"(`PlanResult.call_time`: the whole Rust call; `Labels.time`): argument conversion, releasing and "
+            f"re-acquiring the GIL, building the result and its NumPy arrays. Issue 18's target: <= 20 us; "
+            f"measured median {us(max(figures.values()))} us for the slower of the two.",
+            "Cheap calls (each figure the mean of a batch of 1000 calls, median over "
+            f"{max(1, calls // 1000)} batches; the lambda that makes the call is included):",
+            table(["call", "per call (us)"], cheap_rows),
+        ]
+    )
+    return text, figures
+
+
+# ---------------------------------------------------------------------------------------------
+# (b) per-query times on the fixture maps
+
+
+def cli_batch_times(cli: Path, root: Path, s: dict, planner: str, profile: str, seed: int, repeats: int) -> List[float]:
+    with tempfile.TemporaryDirectory() as tmp:
+        queries = Path(tmp) / "queries.json"
+        queries.write_text(json.dumps([{"start": s["start"], "goal": s["goal"]}] * repeats))
+        out = subprocess.run(
+            [str(cli), "batch", "--map", s["path"], "--scen", str(queries), "--planner", planner,
+             "--margin", repr(float(s["margin"])), "--profile", profile, "--seed", str(seed)],
+            cwd=root, capture_output=True, text=True, check=True,
+        )  # fmt: skip
+    lines = [json.loads(line) for line in out.stdout.splitlines()[1:]]
+    return [line["time_s"] for line in lines]
+
+
+def fixtures_part(root: Path, repeats: int, profiles: Sequence[str], cli: Optional[Path], seed: int) -> str:
+    scenarios = json.loads((root / "fixtures" / "maps" / "scenarios.json").read_text())
+    model = cnrrt.Model()
+    rows = []
+    by_density: Dict[Tuple[str, str, str], Dict[str, List[float]]] = {}
+    for s in scenarios:
+        s["path"] = f"fixtures/maps/{s['map']}"
+        m = cnrrt.Map(s["path"], s["margin"])
+        for planner, profile in [("lta-star", "practical")] + [("convex-neural-rrt-star", p) for p in profiles]:
+            call = lambda: m.plan(s["start"], s["goal"], planner, seed, profile=profile, model=model)  # noqa: E731
+            call()  # warm-up
+            walls, results = per_call(call, repeats)
+            key = (s["density"], planner, profile if planner != "lta-star" else "-")
+            d = by_density.setdefault(
+                key, {"wall": [], "rust": [], "call": [], "inference": [], "success": [], "cli": []}
+            )
+            d["wall"] += walls
+            d["rust"] += [r.time for r in results]
+            d["call"] += [r.call_time for r in results]
+            d["inference"] += [r.inference_time or 0.0 for r in results]
+            d["success"] += [float(r.success) for r in results]
+            if cli is not None:
+                d["cli"] += cli_batch_times(cli, root, s, planner, profile, seed, repeats)
+    for (density, planner, profile), d in by_density.items():
+        rows.append([
+            density, planner, profile, ms(median(d["wall"])), ms(median(d["call"])), ms(median(d["rust"])),
+            ms(median(d["inference"])) if planner != "lta-star" else "-",
+            ms(median(d["cli"])) if d["cli"] else "n/a",
+            us(median([w - c for w, c in zip(d["wall"], d["call"])])),
+            f"{100 * statistics.mean(d['success']):.0f} %",
+        ])  # fmt: skip
+    return "\n\n".join(
+        [
+            f"### (b) Per-query times from Python on the {len(scenarios)} fixture maps "
+            f"(each map prepared once, model `{model.path}` loaded once; {repeats} calls per map and "
+            f"planner after one warm-up, seed {seed}; medians over the maps of each density)",
+            table(
+                ["density", "planner", "profile", "Python wall (ms)", "Rust call (ms)", "of which the query (ms)",
+                 "of which inference (ms)", "`cnrrt batch` time_s (ms)", "overhead (us)", "success"],
+                rows,
+            ),  # fmt: skip
+            "Rust call = `PlanResult.call_time`, the whole Rust call (query check, options, model lookup, "
+            "the plan, freeing the prediction); the query = `PlanResult.time`, what `cnrrt plan --json` reports "
+            "as time_s; overhead = Python wall minus the Rust call. "
+            "`cnrrt batch` is the Rust binary planning the same query the same number of times on a map it "
+            "prepares fully, as `cnrrt.Map` does ("
+            + ("run here" if cli else "not run: the binary is not built")
+            + ").",
+        ]
+    )
+
+
+# ---------------------------------------------------------------------------------------------
+# (c) GIL release
+
+
+def gil_part(root: Path, map_name: str, n: int, threads: int, planner: str, profile: str, repeats: int) -> str:
+    s = next(x for x in json.loads((root / "fixtures" / "maps" / "scenarios.json").read_text()) if x["map"] == map_name)
+    m = cnrrt.Map(f"fixtures/maps/{map_name}", s["margin"])
+    model = cnrrt.Model()
+    free = np.argwhere(~m.planning)  # (row, col)
+    rng = np.random.default_rng(2024)
+    queries = []
+    while len(queries) < n:
+        a, b = free[rng.choice(len(free), size=2, replace=False)]
+        if np.hypot(*(a - b)) >= 100:
+            queries.append(((float(a[1]), float(a[0])), (float(b[1]), float(b[0])), len(queries)))
+
+    def run(q):
+        return m.plan(q[0], q[1], planner, q[2], profile=profile, model=model)
+
+    for q in queries[:4]:
+        run(q)  # warm-up: the model's first run
+    serial_walls, pooled_walls = [], []
+    serial = pooled = None
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        serial = [run(q) for q in queries]
+        serial_walls.append(time.perf_counter() - t0)
+        with ThreadPoolExecutor(max_workers=threads) as pool:
+            t0 = time.perf_counter()
+            pooled = list(pool.map(run, queries))
+            pooled_walls.append(time.perf_counter() - t0)
+    same = all(np.array_equal(a.path, b.path) for a, b in zip(serial, pooled))
+    rust_sum = sum(r.time for r in serial)
+    ws, wp = median(serial_walls), median(pooled_walls)
+    try:
+        usable = len(os.sched_getaffinity(0))
+    except AttributeError:
+        usable = os.cpu_count()
+    return "\n\n".join(
+        [
+            f"### (c) GIL release: {n} {planner} queries ({profile} profile) on one prepared Map "
+            f"({map_name}, margin {s['margin']}; seeded random free start/goal pairs >= 100 cells apart, "
+            f"seed = query index; model loaded once; median of {repeats} rounds; {usable} usable cores)",
+            table(
+                ["run", "wall (s)", "queries/s", "speed-up"],
+                [
+                    ["serial", f"{ws:.3f}", f"{n / ws:.0f}", "1.00"],
+                    [f"ThreadPoolExecutor({threads})", f"{wp:.3f}", f"{n / wp:.0f}", f"{ws / wp:.2f}"],
+                ],
+            ),
+            f"Sum of the Rust times of the serial run: {rust_sum:.3f} s. Threaded results identical to "
+            f"the serial ones: {'yes' if same else 'NO'}; successes {sum(r.success for r in serial)} of {n}.",
+        ]
+    )
+
+
+def main() -> int:
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0], formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--root", help="repository root (default: found from this file or the current folder)")
+    p.add_argument("--out", help="also write the markdown to this file")
+    p.add_argument("--calls", type=int, default=20000, help="calls per overhead measurement (a)")
+    p.add_argument("--repeats", type=int, default=20, help="calls per fixture map and planner (b)")
+    p.add_argument("--profiles", default="practical,paper", help="Convex-Neural RRT* profiles for (b)")
+    p.add_argument("--seed", type=int, default=1, help="seed of the (b) queries")
+    p.add_argument("--cli", help="the cnrrt binary (default: $CNRRT_BIN, then target/release/cnrrt)")
+    p.add_argument("--no-cli", action="store_true", help="do not run `cnrrt batch` for the Rust figures")
+    p.add_argument("--gil-queries", type=int, default=200, help="queries of (c)")
+    p.add_argument("--threads", type=int, default=2, help="ThreadPoolExecutor workers of (c)")
+    p.add_argument("--gil-planner", default="convex-neural-rrt-star", choices=list(cnrrt.PLANNERS))
+    p.add_argument("--gil-profile", default="practical", choices=list(cnrrt.PROFILES))
+    p.add_argument("--gil-map", default="hard/map1.png", help="fixture map of (c), relative to fixtures/maps")
+    p.add_argument("--rounds", type=int, default=3, help="rounds of (c)")
+    p.add_argument("--skip", default="", help="parts to skip, e.g. b,c")
+    args = p.parse_args()
+
+    root = find_root(args.root)
+    out = Path(args.out).resolve() if args.out else None
+    os.chdir(root)  # relative fixture paths; the model lookup's fixtures/models under the cwd
+    cli = None if args.no_cli else find_cli(root, args.cli)
+    skip = set(filter(None, args.skip.split(",")))
+    profiles = [x for x in args.profiles.split(",") if x]
+    params = {
+        "cnrrt": cnrrt.__version__,
+        "python": platform.python_version(),
+        "numpy": np.__version__,
+        "machine": f"{platform.machine()}, {os.cpu_count()} logical CPUs, {platform.platform()}",
+        "model": model_path(),
+        "cnrrt binary": str(cli) if cli else "not used",
+        "calls (a)": args.calls,
+        "repeats (b)": args.repeats,
+        "profiles (b)": ",".join(profiles),
+        "seed (b)": args.seed,
+        "queries (c)": args.gil_queries,
+        "threads (c)": args.threads,
+        "planner (c)": f"{args.gil_planner}, {args.gil_profile}",
+        "map (c)": args.gil_map,
+        "rounds (c)": args.rounds,
+    }
+    parts = [
+        "## cnrrt from Python: call overhead, per-query times, GIL release",
+        "Command: `" + " ".join([Path(sys.executable).name, *sys.argv]) + "`",
+        table(["parameter", "value"], [[k, str(v)] for k, v in params.items()]),
+    ]
+    print("\n\n".join(parts), flush=True)
+    for name, run in (
+        ("a", lambda: overhead_part(args.calls)[0]),
+        ("b", lambda: fixtures_part(root, args.repeats, profiles, cli, args.seed)),
+        ("c", lambda: gil_part(root, args.gil_map, args.gil_queries, args.threads, args.gil_planner, args.gil_profile, args.rounds)),
+    ):
+        if name in skip:
+            continue
+        text = run()
+        print("\n" + text, flush=True)
+        parts.append(text)
+    if out:
+        out.write_text("\n\n".join(parts) + "\n")
+        print(f"\nwritten to {out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
