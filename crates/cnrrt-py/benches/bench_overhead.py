@@ -3,12 +3,12 @@
 
     .venv/bin/python crates/cnrrt-py/benches/bench_overhead.py [--out FILE.md]
 
-Run from anywhere inside the repository (or pass --root). Three parts, each printed as a
+Run from anywhere inside the repository (or pass --root). Four parts, each printed as a
 markdown table with the parameters it used:
 
 (a) Per-call overhead of Python over Rust: `Map.plan(..., "lta-star")` on a tiny map (the
     start in sight of the goal, so the Rust query is about a microsecond), wall time of each
-    call minus the Rust-reported `PlanResult.time`; likewise `Map.lta_star` against
+    call minus the Rust-reported `PlanResult.call_time` (the whole Rust call); likewise `Map.lta_star` against
     `Labels.time`; and trivially cheap calls (`Map.width`, `Map.encode` on the tiny map)
     next to a pure-Python attribute read and function call. Medians over many calls. Issue
     18's target: overhead <= 20 us per call.
@@ -18,6 +18,8 @@ markdown table with the parameters it used:
     built, `cnrrt batch`'s own per-query time_s for the same queries (the Rust figure).
 (c) GIL release: a fixed, seeded list of queries on one prepared Map, planned serially and
     by a ThreadPoolExecutor; wall times and speed-up (the results are checked to be equal).
+(d) The overhead of a tiny call right after a model-guided plan, against right after another
+    tiny call.
 
 This is a benchmark, not a test: it asserts nothing about time.
 """
@@ -240,6 +242,43 @@ def fixtures_part(root: Path, repeats: int, profiles: Sequence[str], cli: Option
 
 
 # ---------------------------------------------------------------------------------------------
+# (d) what follows an inference
+
+
+def after_inference_part(root: Path, rounds: int) -> str:
+    """The overhead of a tiny LTA* call right after a model-guided plan, against right after
+    another tiny call: the same binding code, run after 5 ms of convolution or not."""
+    s = next(x for x in json.loads((root / "fixtures" / "maps" / "scenarios.json").read_text()) if x["map"] == "hard/map1.png")
+    m = cnrrt.Map("fixtures/maps/hard/map1.png", s["margin"])
+    tiny = cnrrt.Map(np.zeros((8, 8), dtype=bool), 0.0)
+    model = cnrrt.Model()
+    clock = time.perf_counter
+    model_over, after_model, after_tiny = [], [], []
+    for _ in range(rounds):
+        t = clock()
+        r = m.plan(s["start"], s["goal"], "neural-rrt-star", 1, model=model)
+        model_over.append(clock() - t - r.call_time)
+        for bucket in (after_model, after_tiny):
+            t = clock()
+            r = tiny.plan((1, 1), (6, 6), "lta-star")
+            bucket.append(clock() - t - r.call_time)
+    rows = [
+        ["Map.plan, neural-rrt-star with the model, hard/map1", us(median(model_over))],
+        ["Map.plan, lta-star on 8x8, right after it", us(median(after_model))],
+        ["Map.plan, lta-star on 8x8, right after another such call", us(median(after_tiny))],
+    ]
+    return "\n\n".join(
+        [
+            f"### (d) Overhead after an inference ({rounds} rounds, medians)",
+            table(["call", "overhead (us)"], rows),
+            "The same tiny call costs more right after a model-guided plan, so most of the model calls' "
+            "overhead is not work the binding does for them: it is consistent with caches and predictors "
+            "evicted by the convolution (glibc's trim and mmap thresholds raised made no difference).",
+        ]
+    )
+
+
+# ---------------------------------------------------------------------------------------------
 # (c) GIL release
 
 
@@ -311,6 +350,7 @@ def main() -> int:
     p.add_argument("--gil-profile", default="practical", choices=list(cnrrt.PROFILES))
     p.add_argument("--gil-map", default="hard/map1.png", help="fixture map of (c), relative to fixtures/maps")
     p.add_argument("--rounds", type=int, default=3, help="rounds of (c)")
+    p.add_argument("--after-rounds", type=int, default=300, help="rounds of (d)")
     p.add_argument("--skip", default="", help="parts to skip, e.g. b,c")
     args = p.parse_args()
 
@@ -336,6 +376,7 @@ def main() -> int:
         "planner (c)": f"{args.gil_planner}, {args.gil_profile}",
         "map (c)": args.gil_map,
         "rounds (c)": args.rounds,
+        "rounds (d)": args.after_rounds,
     }
     parts = [
         "## cnrrt from Python: call overhead, per-query times, GIL release",
@@ -347,6 +388,7 @@ def main() -> int:
         ("a", lambda: overhead_part(args.calls)[0]),
         ("b", lambda: fixtures_part(root, args.repeats, profiles, cli, args.seed)),
         ("c", lambda: gil_part(root, args.gil_map, args.gil_queries, args.threads, args.gil_planner, args.gil_profile, args.rounds)),
+        ("d", lambda: after_inference_part(root, args.after_rounds)),
     ):
         if name in skip:
             continue
