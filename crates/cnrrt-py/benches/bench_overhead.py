@@ -253,7 +253,8 @@ def after_inference_part(root: Path, rounds: int) -> str:
     tiny = cnrrt.Map(np.zeros((8, 8), dtype=bool), 0.0)
     model = cnrrt.Model()
     clock = time.perf_counter
-    model_over, after_model, after_tiny = [], [], []
+    model_over, after_model, after_tiny, after_numpy = [], [], [], []
+    product = np.random.default_rng(0).random((600, 600), dtype=np.float32)
     for _ in range(rounds):
         t = clock()
         r = m.plan(s["start"], s["goal"], "neural-rrt-star", 1, model=model)
@@ -262,18 +263,25 @@ def after_inference_part(root: Path, rounds: int) -> str:
             t = clock()
             r = tiny.plan((1, 1), (6, 6), "lta-star")
             bucket.append(clock() - t - r.call_time)
+        product @ product  # a few ms of SIMD work in NumPy, no cnrrt code
+        t = clock()
+        r = tiny.plan((1, 1), (6, 6), "lta-star")
+        after_numpy.append(clock() - t - r.call_time)
     rows = [
         ["Map.plan, neural-rrt-star with the model, hard/map1", us(median(model_over))],
         ["Map.plan, lta-star on 8x8, right after it", us(median(after_model))],
         ["Map.plan, lta-star on 8x8, right after another such call", us(median(after_tiny))],
+        ["Map.plan, lta-star on 8x8, right after a 600x600 float32 NumPy matrix product", us(median(after_numpy))],
     ]
     return "\n\n".join(
         [
             f"### (d) Overhead after an inference ({rounds} rounds, medians)",
             table(["call", "overhead (us)"], rows),
-            "The same tiny call costs more right after a model-guided plan, so most of the model calls' "
-            "overhead is not work the binding does for them: it is consistent with caches and predictors "
-            "evicted by the convolution (glibc's trim and mmap thresholds raised made no difference).",
+            "The same tiny call costs more right after a model-guided plan, and about as much more right "
+            "after a NumPy matrix product that runs no cnrrt code, so most of the model calls' overhead is "
+            "not work the binding does for them: it is the state heavy SIMD work leaves the core in "
+            "(caches, predictors, clock), paid by whatever Python runs next (glibc's trim and mmap "
+            "thresholds raised made no difference).",
         ]
     )
 
