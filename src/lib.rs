@@ -39,7 +39,7 @@ pub use models::load_predictor;
 pub use plan::{Guidance, Plan, PlanOptions};
 pub use planners::{PlanError, PlannerKind, Region, RescueRegion, SamplerOptions};
 pub use prepared::{Preparation, PreparedMap, Query};
-pub use profile::{PracticalSettings, Profile, REFERENCE_DIAGONAL};
+pub use profile::{ConfigOverrides, PracticalSettings, Profile, REFERENCE_DIAGONAL};
 pub use region::{DEFAULT_CORNER_RADIUS, dilate_mask};
 
 /// The README's Rust examples, compiled and run as doctests so the README stays true.

@@ -5,6 +5,42 @@ use crate::{PlanError, PlannerKind, RescueRegion, SamplerOptions};
 use std::fmt;
 use std::str::FromStr;
 
+/// RRT* settings a caller sets over a profile's: each `Some` replaces the profile's value,
+/// `shortcut` turns path shortcutting on. The `cnrrt plan` flags and the Python keywords
+/// (`--iterations`, `--step`, `--radius`, `--shortcut`) are these.
+///
+/// ```
+/// use cnrrt::{ConfigOverrides, PlannerKind};
+/// let base = PlannerKind::RrtStar.paper_config();
+/// let set = ConfigOverrides { max_iterations: Some(5000), step: Some(3.0), ..Default::default() };
+/// let config = set.apply(base.clone());
+/// assert_eq!((config.max_iterations, config.step), (5000, 3.0));
+/// assert_eq!((config.radius, config.shortcut), (base.radius, base.shortcut));
+/// assert_eq!(ConfigOverrides::default().apply(base.clone()), base);
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ConfigOverrides {
+    /// RRT*'s iteration budget.
+    pub max_iterations: Option<usize>,
+    /// Steering step `η`, in cells.
+    pub step: Option<f64>,
+    /// Neighbour radius `r_near`, in cells.
+    pub radius: Option<f64>,
+    /// Shorten the returned path (on in the practical profile already).
+    pub shortcut: bool,
+}
+
+impl ConfigOverrides {
+    /// `config` with these settings over it.
+    pub fn apply(&self, mut config: RrtStarConfig) -> RrtStarConfig {
+        config.max_iterations = self.max_iterations.unwrap_or(config.max_iterations);
+        config.step = self.step.unwrap_or(config.step);
+        config.radius = self.radius.unwrap_or(config.radius);
+        config.shortcut |= self.shortcut;
+        config
+    }
+}
+
 /// Which settings a plan uses.
 ///
 /// - [`Profile::Paper`]: the paper's algorithm and numbers (§4.1): `η = 5`, `r_near = 7`,

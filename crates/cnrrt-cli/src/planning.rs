@@ -156,14 +156,14 @@ impl<'a> Session<'a> {
     /// query, for validation only).
     fn options(&self, problem: Option<&cnrrt::core::Problem>) -> PlanOptions {
         let args = self.args;
-        let config = problem.map(|problem| {
-            let mut config = args.profile.config(args.planner, problem);
-            config.max_iterations = args.iterations.unwrap_or(config.max_iterations);
-            config.step = args.step.unwrap_or(config.step);
-            config.radius = args.radius.unwrap_or(config.radius);
-            config.shortcut |= args.shortcut;
-            config
-        });
+        let overrides = cnrrt::ConfigOverrides {
+            max_iterations: args.iterations,
+            step: args.step,
+            radius: args.radius,
+            shortcut: args.shortcut,
+        };
+        let config =
+            problem.map(|problem| overrides.apply(args.profile.config(args.planner, problem)));
         PlanOptions {
             config,
             sampler: Some(args.sampler()),

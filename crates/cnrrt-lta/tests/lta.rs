@@ -3,10 +3,10 @@ mod common;
 
 use cnrrt_core::{Point, Problem, SeededRng};
 use cnrrt_corners::convex_corners;
-use cnrrt_grid::generate::{Density, GeneratorOptions, generate_map, sample_pairs};
+use cnrrt_grid::generate::sample_pairs;
 use cnrrt_grid::{OccupancyGrid, Regions};
 use cnrrt_lta::{VisibilityGraph, lta_star, lta_star_with_corners};
-use common::{check, fixture_problems};
+use common::{check, fixture_problems, generated_maps};
 
 #[test]
 fn lta_star_equals_the_full_graph_on_every_fixture() {
@@ -25,55 +25,41 @@ fn lta_star_equals_the_full_graph_on_every_fixture() {
 #[test]
 fn lta_star_equals_the_full_graph_on_generated_problems() {
     let mut problems = 0;
-    for density in Density::ALL {
-        for margin in [0.0, 1.0, 2.0] {
-            for seed in 0..24u64 {
-                let opts = GeneratorOptions {
-                    width: 96,
-                    height: 96,
-                    margin,
-                    min_distance: 20.0,
-                    reject_visible: false,
-                };
-                let Ok(map) = generate_map(density, seed, &opts) else {
-                    continue;
-                };
-                let grid = &map.planning;
-                let corners = convex_corners(grid);
-                let mut rng = SeededRng::new(seed);
-                let mut pairs = sample_pairs(grid, 10, &opts, &mut rng);
-                // A corner as the start, and arbitrary free cells (maybe unreachable).
-                if let Some(c) = corners.first() {
-                    pairs.push((c.point(), map.goal));
-                }
-                let free: Vec<(usize, usize)> = (0..96)
-                    .flat_map(|r| (0..96).map(move |c| (r, c)))
-                    .filter(|&(r, c)| grid.get(r, c) == Some(false))
-                    .collect();
-                for _ in 0..4 {
-                    let (a, b) = (free[rng.index(free.len())], free[rng.index(free.len())]);
-                    pairs.push((
-                        OccupancyGrid::cell_center(a.0, a.1),
-                        OccupancyGrid::cell_center(b.0, b.1),
-                    ));
-                }
-                let graph_problem = |s: Point, g: Point| Problem::new(s, g, grid.bounds()).unwrap();
-                let regions = Regions::new(grid);
-                for (s, g) in pairs {
-                    let problem = graph_problem(s, g);
-                    let lta = lta_star_with_corners(grid, &corners, &problem).unwrap();
-                    let full = VisibilityGraph::with_corners(grid, &corners, &problem)
-                        .unwrap()
-                        .shortest_path();
-                    let what = format!("{density} margin {margin} seed {seed} {s:?}->{g:?}");
-                    check(grid, &problem, &lta, &full, &what);
-                    let reachable = regions
-                        .connected((s.y as usize, s.x as usize), (g.y as usize, g.x as usize));
-                    // Cell centres: reachable exactly when the regions are connected.
-                    assert_eq!(lta.solution.is_success(), reachable, "{what}");
-                    problems += 1;
-                }
-            }
+    for (density, margin, seed, opts, map) in generated_maps(0..24) {
+        let grid = &map.planning;
+        let corners = convex_corners(grid);
+        let mut rng = SeededRng::new(seed);
+        let mut pairs = sample_pairs(grid, 10, &opts, &mut rng);
+        // A corner as the start, and arbitrary free cells (maybe unreachable).
+        if let Some(c) = corners.first() {
+            pairs.push((c.point(), map.goal));
+        }
+        let free: Vec<(usize, usize)> = (0..96)
+            .flat_map(|r| (0..96).map(move |c| (r, c)))
+            .filter(|&(r, c)| grid.get(r, c) == Some(false))
+            .collect();
+        for _ in 0..4 {
+            let (a, b) = (free[rng.index(free.len())], free[rng.index(free.len())]);
+            pairs.push((
+                OccupancyGrid::cell_center(a.0, a.1),
+                OccupancyGrid::cell_center(b.0, b.1),
+            ));
+        }
+        let graph_problem = |s: Point, g: Point| Problem::new(s, g, grid.bounds()).unwrap();
+        let regions = Regions::new(grid);
+        for (s, g) in pairs {
+            let problem = graph_problem(s, g);
+            let lta = lta_star_with_corners(grid, &corners, &problem).unwrap();
+            let full = VisibilityGraph::with_corners(grid, &corners, &problem)
+                .unwrap()
+                .shortest_path();
+            let what = format!("{density} margin {margin} seed {seed} {s:?}->{g:?}");
+            check(grid, &problem, &lta, &full, &what);
+            let reachable =
+                regions.connected((s.y as usize, s.x as usize), (g.y as usize, g.x as usize));
+            // Cell centres: reachable exactly when the regions are connected.
+            assert_eq!(lta.solution.is_success(), reachable, "{what}");
+            problems += 1;
         }
     }
     assert!(problems >= 3000, "only {problems} problems");

@@ -7,7 +7,7 @@ use cnrrt_grid::families::{Family, generate_family_map};
 use cnrrt_grid::generate::{Density, GeneratorOptions, generate_map, sample_pairs};
 use cnrrt_grid::{OccupancyGrid, Regions};
 use cnrrt_lta::{LtaSolution, PreparedLta, VisibilityGraph, lta_star_with_corners};
-use common::{check, fixture_problems};
+use common::{check, fixture_problems, generated_maps};
 use proptest::prelude::*;
 
 /// Checks one prepared answer: the graph's optimum (or, when the corners do not connect the
@@ -88,37 +88,23 @@ fn prepared_search_equals_the_full_graph_on_every_fixture() {
 #[test]
 fn prepared_search_equals_the_full_graph_on_generated_maps() {
     let mut problems = 0;
-    for density in Density::ALL {
-        for margin in [0.0, 1.0, 2.0] {
-            for seed in 500..508u64 {
-                let opts = GeneratorOptions {
-                    width: 96,
-                    height: 96,
-                    margin,
-                    min_distance: 20.0,
-                    reject_visible: false,
-                };
-                let Ok(generated) = generate_map(density, seed, &opts) else {
-                    continue;
-                };
-                let mut rng = SeededRng::new(seed);
-                let pairs = sample_pairs(&generated.planning, 8, &opts, &mut rng);
-                let problems_here = queries(&generated.planning, pairs, &mut rng);
-                let map = PreparedLta::new(generated.planning);
-                let regions = Regions::new(map.grid());
-                for problem in &problems_here {
-                    let what = format!(
-                        "{density} margin {margin} seed {seed} {:?}->{:?}",
-                        problem.start, problem.goal
-                    );
-                    let s = compare(&map, problem, &what);
-                    let cell = |p: &Point| map.grid().cell_of(p).unwrap();
-                    let reachable = regions.connected(cell(&problem.start), cell(&problem.goal));
-                    // Reachable exactly when the regions are connected (the validity rule).
-                    assert_eq!(s.solution.is_success(), reachable, "{what}");
-                    problems += 1;
-                }
-            }
+    for (density, margin, seed, opts, generated) in generated_maps(500..508) {
+        let mut rng = SeededRng::new(seed);
+        let pairs = sample_pairs(&generated.planning, 8, &opts, &mut rng);
+        let problems_here = queries(&generated.planning, pairs, &mut rng);
+        let map = PreparedLta::new(generated.planning);
+        let regions = Regions::new(map.grid());
+        for problem in &problems_here {
+            let what = format!(
+                "{density} margin {margin} seed {seed} {:?}->{:?}",
+                problem.start, problem.goal
+            );
+            let s = compare(&map, problem, &what);
+            let cell = |p: &Point| map.grid().cell_of(p).unwrap();
+            let reachable = regions.connected(cell(&problem.start), cell(&problem.goal));
+            // Reachable exactly when the regions are connected (the validity rule).
+            assert_eq!(s.solution.is_success(), reachable, "{what}");
+            problems += 1;
         }
     }
     assert!(problems >= 1000, "only {problems} problems");

@@ -6,7 +6,9 @@ use crate::errors::{OrRaise, plan_error};
 use crate::model::{self, ModelArg};
 use cnrrt::core::Problem;
 use cnrrt::grid::Mask;
-use cnrrt::{FramePolicy, PlanOptions, PlannerKind, Profile, RescueRegion, SamplerOptions};
+use cnrrt::{
+    ConfigOverrides, FramePolicy, PlanOptions, PlannerKind, Profile, RescueRegion, SamplerOptions,
+};
 use pyo3::prelude::*;
 
 /// What a plan call was asked, checked for names and ranges that need no map.
@@ -14,10 +16,7 @@ pub(crate) struct Settings {
     pub planner: PlannerKind,
     pub profile: Profile,
     pub seed: u64,
-    iterations: Option<usize>,
-    step: Option<f64>,
-    radius: Option<f64>,
-    shortcut: bool,
+    overrides: ConfigOverrides,
     sampler: SamplerOptions,
 }
 
@@ -88,10 +87,12 @@ impl Args<'_, '_> {
             planner,
             profile,
             seed: self.seed,
-            iterations,
-            step: self.step,
-            radius: self.radius,
-            shortcut: self.shortcut,
+            overrides: ConfigOverrides {
+                max_iterations: iterations,
+                step: self.step,
+                radius: self.radius,
+                shortcut: self.shortcut,
+            },
             sampler,
         };
         settings.options(None).validate().or_raise()?;
@@ -114,12 +115,8 @@ impl Settings {
     /// the rest), as `cnrrt plan` builds them from its flags.
     pub(crate) fn options(&self, problem: Option<&Problem>) -> PlanOptions {
         let config = problem.map(|problem| {
-            let mut config = self.profile.config(self.planner, problem);
-            config.max_iterations = self.iterations.unwrap_or(config.max_iterations);
-            config.step = self.step.unwrap_or(config.step);
-            config.radius = self.radius.unwrap_or(config.radius);
-            config.shortcut |= self.shortcut;
-            config
+            self.overrides
+                .apply(self.profile.config(self.planner, problem))
         });
         PlanOptions {
             config,

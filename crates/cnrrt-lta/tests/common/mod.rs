@@ -4,7 +4,7 @@
 
 use cnrrt_core::{Point, Problem};
 use cnrrt_corners::convex_corners;
-use cnrrt_grid::generate::Scenario;
+use cnrrt_grid::generate::{Density, GeneratedMap, GeneratorOptions, Scenario, generate_map};
 use cnrrt_grid::{OccupancyGrid, io, reference};
 use cnrrt_lta::LtaSolution;
 use std::path::PathBuf;
@@ -30,6 +30,31 @@ pub fn fixture_problems() -> Vec<(String, OccupancyGrid, Problem)> {
             (s.map.clone(), grid, problem)
         })
         .collect()
+}
+
+/// A generated 96×96 map of every density at margins 0, 1 and 2 for each of `seeds` (the
+/// ones the generator can make), with the options it was made with.
+pub fn generated_maps(
+    seeds: std::ops::Range<u64>,
+) -> Vec<(Density, f64, u64, GeneratorOptions, GeneratedMap)> {
+    let mut maps = Vec::new();
+    for density in Density::ALL {
+        for margin in [0.0, 1.0, 2.0] {
+            for seed in seeds.clone() {
+                let opts = GeneratorOptions {
+                    width: 96,
+                    height: 96,
+                    margin,
+                    min_distance: 20.0,
+                    reject_visible: false,
+                };
+                if let Ok(map) = generate_map(density, seed, &opts) {
+                    maps.push((density, margin, seed, opts, map));
+                }
+            }
+        }
+    }
+    maps
 }
 
 /// Every guarantee of one LTA* answer, checked independently of the search.
