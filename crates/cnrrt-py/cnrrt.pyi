@@ -20,7 +20,7 @@ goal is not an error: it is a ``PlanResult`` with ``success`` false.
 """
 
 import os
-from typing import Any, Dict, Optional, Sequence, Tuple, Union
+from typing import Any, Dict, Iterable, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -144,6 +144,36 @@ class Map:
         An unreachable goal is a result with ``success`` false. A bad query, option, name or
         mask size raises ``PlanError``; an unreadable mask ``MapError``; a missing or broken
         model ``ModelError``. The GIL is released while planning.
+        """
+    def plan_many(
+        self,
+        queries: Iterable[Tuple[_XY, _XY]],
+        planner: str = "convex-neural-rrt-star",
+        seed: int = 0,
+        *,
+        profile: str = "practical",
+        mask: Optional[_Grid] = None,
+        model: Optional[Union["Model", _Path]] = None,
+        frame: Optional[str] = None,
+        iterations: Optional[int] = None,
+        step: Optional[float] = None,
+        radius: Optional[float] = None,
+        shortcut: bool = False,
+        neural_alpha: Optional[float] = None,
+        alpha_explore: Optional[float] = None,
+        alpha_pred: Optional[float] = None,
+        rescue_after: Optional[int] = None,
+        rescue_region: Optional[str] = None,
+    ) -> List["PlanResult"]:
+        """Plans many queries in one call: ``queries`` is an iterable of ``(start, goal)``
+        pairs, and the rest is as for ``plan``, which each query's result equals (every
+        query is planned with ``seed``). Returns a list of ``PlanResult`` in the order of
+        ``queries``.
+
+        The loop runs in Rust with the GIL released throughout, so it costs no Python work
+        per query (the Python analogue of ``cnrrt batch``); ``plan`` from a thread pool is the
+        way to use both cores. Every query is checked before any is planned: a bad one
+        raises the error ``plan`` would, its message starting with ``query i:``.
         """
     def lta_star(self, start: _XY, goal: _XY) -> "Labels":
         """LTA*'s labels for the query ``start`` -> ``goal``, as ``cnrrt dataset`` writes

@@ -3,7 +3,7 @@
 
     .venv/bin/python crates/cnrrt-py/benches/bench_overhead.py [--out FILE.md]
 
-Run from anywhere inside the repository (or pass --root). Four parts, each printed as a
+Run from anywhere inside the repository (or pass --root). Five parts, each printed as a
 markdown table with the parameters it used:
 
 (a) Per-call overhead of Python over Rust: `Map.plan(..., "lta-star")` on a tiny map (the
@@ -20,6 +20,9 @@ markdown table with the parameters it used:
     by a ThreadPoolExecutor; wall times and speed-up (the results are checked to be equal).
 (d) The overhead of a tiny call right after a model-guided plan, against right after another
     tiny call.
+(e) The same queries planned by a Python loop of `Map.plan` and by one `Map.plan_many`, whose
+    loop runs in Rust: the per-query difference is the whole cost of calling from Python, the
+    figure issue 18's target is about.
 
 This is a benchmark, not a test: it asserts nothing about time.
 """
@@ -287,6 +290,79 @@ def after_inference_part(root: Path, rounds: int) -> str:
 
 
 # ---------------------------------------------------------------------------------------------
+# (e) a Python loop against the same loop in Rust
+
+
+def random_queries(m: "cnrrt.Map", n: int, seed: int, least: float = 100.0):
+    """`n` seeded pairs of free cells of `m` at least `least` cells apart, as ((x, y), (x, y))."""
+    free = np.argwhere(~m.planning)  # (row, col)
+    rng = np.random.default_rng(seed)
+    out = []
+    while len(out) < n:
+        a, b = free[rng.choice(len(free), size=2, replace=False)]
+        if np.hypot(*(a - b)) >= least:
+            out.append(((float(a[1]), float(a[0])), (float(b[1]), float(b[0]))))
+    return out
+
+
+def loop_part(root: Path, map_name: str, n: int, rounds: int, profiles: Sequence[str]) -> Tuple[str, Dict[str, float]]:
+    """The same `n` queries planned by a Python loop of `Map.plan` and by one `Map.plan_many`,
+    whose loop runs in Rust with the GIL released: the difference per query is everything a
+    Python call adds over calling the library from Rust, whatever state the previous query
+    left the core in (both loops pay that state; only the Python one runs Python in it)."""
+    s = next(x for x in json.loads((root / "fixtures" / "maps" / "scenarios.json").read_text()) if x["map"] == map_name)
+    m = cnrrt.Map(f"fixtures/maps/{map_name}", s["margin"])
+    model = cnrrt.Model()
+    queries = random_queries(m, n, 2025)
+    seed = 1
+    rows, figures = [], {}
+    cases = [("lta-star", "practical")] + [(p, pr) for p in ("convex-neural-rrt-star", "neural-rrt-star") for pr in profiles]
+    for planner, profile in cases:
+        kw = dict(profile=profile, model=model)
+        m.plan_many(queries[:4], planner, seed, **kw)  # warm-up
+        py_wall, py_rust, many_wall, many_rust = [], [], [], []
+        for r in range(rounds):
+            for order in ((0, 1) if r % 2 == 0 else (1, 0)):
+                if order == 0:
+                    t0 = time.perf_counter()
+                    results = [m.plan(a, b, planner, seed, **kw) for a, b in queries]
+                    py_wall.append((time.perf_counter() - t0) / n)
+                    py_rust.append(sum(x.call_time for x in results) / n)
+                else:
+                    t0 = time.perf_counter()
+                    many = m.plan_many(queries, planner, seed, **kw)
+                    many_wall.append((time.perf_counter() - t0) / n)
+                    many_rust.append(sum(x.call_time for x in many) / n)
+        assert [x.length for x in results] == [x.length for x in many], f"{planner}/{profile}: loops differ"
+        # Paired figures: each loop's wall time minus the Rust calls of that same loop.
+        loop_outside = median([w - r for w, r in zip(py_wall, py_rust)])
+        many_outside = median([w - r for w, r in zip(many_wall, many_rust)])
+        label = planner if planner == "lta-star" else f"{planner} ({profile})"
+        figures[label] = many_outside
+        rows.append([label, ms(median(py_wall)), us(loop_outside), ms(median(many_wall)), us(many_outside),
+                     us(median(py_wall) - median(many_wall))])  # fmt: skip
+    text = "\n\n".join(
+        [
+            f"### (e) A Python loop against the same loop in Rust ({n} seeded queries on {map_name}, margin "
+            f"{s['margin']}, free cells >= 100 apart, seed {seed}, model `{model.path}` loaded once; per query, "
+            f"median of {rounds} rounds of each loop, the two loops alternating)",
+            table(["planner", "Python loop of Map.plan (ms)", "of which outside the Rust calls (us)",
+                   "one Map.plan_many (ms)", "of which outside the Rust calls (us)",
+                   "loop minus plan_many (us)"], rows),  # fmt: skip
+            "Outside the Rust calls = the loop's wall time per query minus the `call_time` of the same "
+            "loop's results (paired, so the planners' own variation cancels). In `plan_many` that is the "
+            "one call's argument parsing and the results it builds, spread over the queries; in the Python "
+            "loop, each call's parsing, GIL hand-over, result, and the loop's own bytecode, run in whatever "
+            "state the previous query left the core. The last column compares the two loops' totals; it "
+            "is not paired and carries the planners' run-to-run variation (tens of microseconds on queries "
+            "of several milliseconds), so it bounds the difference rather than measuring it. Issue 18's "
+            f"target: <= 20 us per call; plan_many's largest here: {us(max(figures.values()))} us per query.",
+        ]
+    )
+    return text, figures
+
+
+# ---------------------------------------------------------------------------------------------
 # (c) GIL release
 
 
@@ -294,13 +370,7 @@ def gil_part(root: Path, map_name: str, n: int, threads: int, planner: str, prof
     s = next(x for x in json.loads((root / "fixtures" / "maps" / "scenarios.json").read_text()) if x["map"] == map_name)
     m = cnrrt.Map(f"fixtures/maps/{map_name}", s["margin"])
     model = cnrrt.Model()
-    free = np.argwhere(~m.planning)  # (row, col)
-    rng = np.random.default_rng(2024)
-    queries = []
-    while len(queries) < n:
-        a, b = free[rng.choice(len(free), size=2, replace=False)]
-        if np.hypot(*(a - b)) >= 100:
-            queries.append(((float(a[1]), float(a[0])), (float(b[1]), float(b[0])), len(queries)))
+    queries = [(a, b, i) for i, (a, b) in enumerate(random_queries(m, n, 2024))]
 
     def run(q):
         return m.plan(q[0], q[1], planner, q[2], profile=profile, model=model)
@@ -359,6 +429,8 @@ def main() -> int:
     p.add_argument("--gil-map", default="hard/map1.png", help="fixture map of (c), relative to fixtures/maps")
     p.add_argument("--rounds", type=int, default=3, help="rounds of (c)")
     p.add_argument("--after-rounds", type=int, default=300, help="rounds of (d)")
+    p.add_argument("--loop-queries", type=int, default=50, help="queries of (e)")
+    p.add_argument("--loop-rounds", type=int, default=7, help="rounds of each loop in (e)")
     p.add_argument("--skip", default="", help="parts to skip, e.g. b,c")
     args = p.parse_args()
 
@@ -385,6 +457,8 @@ def main() -> int:
         "map (c)": args.gil_map,
         "rounds (c)": args.rounds,
         "rounds (d)": args.after_rounds,
+        "queries (e)": args.loop_queries,
+        "rounds (e)": args.loop_rounds,
     }
     parts = [
         "## cnrrt from Python: call overhead, per-query times, GIL release",
@@ -397,6 +471,7 @@ def main() -> int:
         ("b", lambda: fixtures_part(root, args.repeats, profiles, cli, args.seed)),
         ("c", lambda: gil_part(root, args.gil_map, args.gil_queries, args.threads, args.gil_planner, args.gil_profile, args.rounds)),
         ("d", lambda: after_inference_part(root, args.after_rounds)),
+        ("e", lambda: loop_part(root, args.gil_map, args.loop_queries, args.loop_rounds, profiles)[0]),
     ):
         if name in skip:
             continue

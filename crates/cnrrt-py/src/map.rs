@@ -1,6 +1,6 @@
 //! The prepared map (`cnrrt.Map`) and the module's one-call functions.
 use crate::convert;
-use crate::errors::{OrRaise, type_error};
+use crate::errors::{OrRaise, ToPyErr, type_error};
 use crate::options::{Args, GuidanceArgs, Settings};
 use crate::results::{Labels, PlanResult, RawLabels};
 use cnrrt::grid::OccupancyGrid;
@@ -71,6 +71,66 @@ fn query(start: &Bound<'_, PyAny>, goal: &Bound<'_, PyAny>) -> PyResult<Query> {
     ))
 }
 
+/// One query's plan and the whole Rust call's time (query check, options, model lookup, the
+/// plan, freeing the prediction), run without the interpreter.
+fn plan_detached(
+    map: &PreparedMap,
+    query: &Query,
+    settings: &Settings,
+    guidance: &GuidanceArgs,
+) -> Result<(cnrrt::Plan, Duration), PlanError> {
+    let started = Instant::now();
+    let problem = map.problem(query)?;
+    let options = settings.options(Some(&problem));
+    let planner = settings.planner;
+    let mut plan = if let Some(mask) = &guidance.mask {
+        map.plan(planner, query, Guidance::Mask(mask), &options)?
+    } else if planner.region().is_none() {
+        map.plan(planner, query, Guidance::None, &options)?
+    } else {
+        let predictor = guidance.model.predictor(guidance.frame)?;
+        map.plan(planner, query, Guidance::Model(&predictor), &options)?
+    };
+    // Freed here, without the GIL: the result keeps the path and the region only.
+    plan.prediction = None;
+    plan.partition = None;
+    Ok((plan, started.elapsed()))
+}
+
+/// The queries of `plan_many`: an iterable of `(start, goal)` pairs.
+fn queries(value: &Bound<'_, PyAny>) -> PyResult<Vec<Query>> {
+    let mut out = Vec::new();
+    let items = value.try_iter().map_err(|_| {
+        type_error(format!(
+            "queries must be an iterable of (start, goal) pairs; got {}",
+            convert::type_name(value)
+        ))
+    })?;
+    for (i, item) in items.enumerate() {
+        let item = item?;
+        // By length and index, so tuples, lists and rows of an (N, 2, 2) array all work.
+        if item.len().ok() != Some(2) {
+            return Err(type_error(format!(
+                "query {i} must be a (start, goal) pair of (x, y) points; got {}",
+                convert::type_name(&item)
+            )));
+        }
+        let (start, goal) = (item.get_item(0)?, item.get_item(1)?);
+        out.push(query(&start, &goal).map_err(|e| prefix_error(item.py(), e, i))?);
+    }
+    Ok(out)
+}
+
+/// `error` with "query i: " before its message, of the same exception type.
+fn prefix_error(py: Python<'_>, error: PyErr, index: usize) -> PyErr {
+    let message = format!("query {index}: {}", error.value(py));
+    let kind = error.get_type(py);
+    match kind.call1((message,)) {
+        Ok(raised) => PyErr::from_value(raised),
+        Err(_) => error,
+    }
+}
+
 impl Map {
     /// Plans `query` with the interpreter detached.
     fn plan_query(
@@ -78,28 +138,11 @@ impl Map {
         py: Python<'_>,
         query: Query,
         settings: &Settings,
-        guidance: GuidanceArgs,
+        guidance: &GuidanceArgs,
     ) -> PyResult<PlanResult> {
         let map = &self.inner;
         let (plan, call_time) = py
-            .detach(|| -> Result<(cnrrt::Plan, Duration), PlanError> {
-                let started = Instant::now();
-                let problem = map.problem(&query)?;
-                let options = settings.options(Some(&problem));
-                let planner = settings.planner;
-                let mut plan = if let Some(mask) = &guidance.mask {
-                    map.plan(planner, &query, Guidance::Mask(mask), &options)?
-                } else if planner.region().is_none() {
-                    map.plan(planner, &query, Guidance::None, &options)?
-                } else {
-                    let predictor = guidance.model.predictor(guidance.frame)?;
-                    map.plan(planner, &query, Guidance::Model(&predictor), &options)?
-                };
-                // Freed here, without the GIL: the result keeps the path and the region only.
-                plan.prediction = None;
-                plan.partition = None;
-                Ok((plan, started.elapsed()))
-            })
+            .detach(|| plan_detached(map, &query, settings, guidance))
             .or_raise()?;
         PlanResult::new(
             py,
@@ -279,7 +322,81 @@ impl Map {
             frame,
         }
         .parse()?;
-        self.plan_query(py, query, &settings, guidance)
+        self.plan_query(py, query, &settings, &guidance)
+    }
+
+    /// Plans many queries in one call: ``queries`` is an iterable of ``(start, goal)`` pairs,
+    /// and the rest is as for ``plan``, which each query's result equals (every query is
+    /// planned with ``seed``). Returns a list of ``PlanResult`` in the order of ``queries``.
+    ///
+    /// The loop runs in Rust with the GIL released throughout, so it costs no Python work per
+    /// query (the Python analogue of ``cnrrt batch``); ``plan`` from a thread pool is the way to
+    /// use both cores. Every query is checked before any is planned: a bad one raises the
+    /// error ``plan`` would, its message starting with ``query i:``.
+    #[pyo3(signature = (
+        queries, planner = "convex-neural-rrt-star", seed = 0, *, profile = "practical",
+        mask = None, model = None, frame = None, iterations = None, step = None, radius = None,
+        shortcut = false, neural_alpha = None, alpha_explore = None, alpha_pred = None,
+        rescue_after = None, rescue_region = None
+    ))]
+    #[allow(clippy::too_many_arguments)]
+    fn plan_many(
+        &self,
+        py: Python<'_>,
+        queries: &Bound<'_, PyAny>,
+        planner: &str,
+        seed: u64,
+        profile: &str,
+        mask: Option<&Bound<'_, PyAny>>,
+        model: Option<&Bound<'_, PyAny>>,
+        frame: Option<&str>,
+        iterations: Option<i64>,
+        step: Option<f64>,
+        radius: Option<f64>,
+        shortcut: bool,
+        neural_alpha: Option<f64>,
+        alpha_explore: Option<f64>,
+        alpha_pred: Option<f64>,
+        rescue_after: Option<i64>,
+        rescue_region: Option<&str>,
+    ) -> PyResult<Vec<PlanResult>> {
+        let queries = self::queries(queries)?;
+        let (settings, guidance) = Args {
+            planner,
+            seed,
+            profile,
+            iterations,
+            step,
+            radius,
+            shortcut,
+            neural_alpha,
+            alpha_explore,
+            alpha_pred,
+            rescue_after,
+            rescue_region,
+            mask,
+            model,
+            frame,
+        }
+        .parse()?;
+        let map = &self.inner;
+        let plans = py.detach(|| -> Result<Vec<(cnrrt::Plan, Duration)>, (usize, PlanError)> {
+            for (i, query) in queries.iter().enumerate() {
+                map.problem(query).map_err(|e| (i, e))?;
+            }
+            queries
+                .iter()
+                .enumerate()
+                .map(|(i, query)| plan_detached(map, query, &settings, &guidance).map_err(|e| (i, e)))
+                .collect()
+        });
+        let plans = plans.map_err(|(i, e)| prefix_error(py, e.to_py(), i))?;
+        plans
+            .into_iter()
+            .map(|(plan, call_time)| {
+                PlanResult::new(py, plan, call_time, map.margin(), settings.profile, settings.seed)
+            })
+            .collect()
     }
 
     /// LTA*'s labels for the query ``start`` → ``goal``, as ``cnrrt dataset`` writes them:
@@ -406,7 +523,7 @@ pub fn plan(
     }
     .parse()?;
     let prepared = one_call_map(py, map, margin, "plan")?;
-    prepared.plan_query(py, query, &settings, guidance)
+    prepared.plan_query(py, query, &settings, &guidance)
 }
 
 /// LTA*'s labels (``Labels``) for one query on a map given as a path or an array, prepared

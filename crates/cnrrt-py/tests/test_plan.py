@@ -233,6 +233,45 @@ def test_the_one_call_plan_equals_the_prepared_map(prepared):
     np.testing.assert_array_equal(arr.path, m.plan(s["start"], s["goal"], "rrt-star", 5).path)
 
 
+@pytest.mark.parametrize("planner", ["rrt-star", "convex-neural-rrt-star", "lta-star"])
+def test_plan_many_equals_one_plan_per_query(prepared, planner):
+    m, s, _ = prepared["hard/map1.png"]
+    free = np.argwhere(~m.planning)  # (row, col)
+    rng = np.random.default_rng(7)
+    queries = [(s["start"], s["goal"])]
+    for a, b in free[rng.choice(len(free), size=(5, 2), replace=False)]:
+        queries.append(((float(a[1]), float(a[0])), (float(b[1]), float(b[0]))))
+    for profile in cnrrt.PROFILES:
+        many = m.plan_many(queries, planner, 3, profile=profile)
+        assert len(many) == len(queries)
+        for (start, goal), r in zip(queries, many):
+            one = m.plan(start, goal, planner, 3, profile=profile)
+            check_result(m, r, start, goal, planner, profile, 3, learned_with_model=True)
+            np.testing.assert_array_equal(r.path, one.path, err_msg=f"{planner}/{profile} {start}->{goal}")
+            assert (r.length, r.iterations, r.success) == (one.length, one.iterations, one.success)
+    # A generator and an (N, 2, 2) array are iterables of pairs too; no queries, no results.
+    gen = m.plan_many(((a, b) for a, b in queries), planner, 3)
+    arr = m.plan_many(np.array(queries, dtype=float), planner, 3)
+    for a, b in zip(gen, arr):
+        np.testing.assert_array_equal(a.path, b.path)
+    assert m.plan_many([], planner) == []
+
+
+def test_plan_many_checks_every_query_first(prepared):
+    m, s, _ = prepared["hard/map1.png"]
+    blocked = tuple(float(v) for v in np.argwhere(m.planning)[0][::-1])
+    with pytest.raises(cnrrt.PlanError, match=r"^query 1: "):
+        m.plan_many([(s["start"], s["goal"]), (blocked, s["goal"])], "lta-star")
+    with pytest.raises(cnrrt.PlanError, match=r"^query 0: "):
+        m.plan_many([((float("nan"), 1.0), s["goal"])], "lta-star")
+    with pytest.raises(TypeError, match="query 0 must be a"):
+        m.plan_many([(1.0, 2.0, 3.0)], "lta-star")
+    with pytest.raises(TypeError, match="iterable"):
+        m.plan_many(3, "lta-star")
+    with pytest.raises(cnrrt.PlanError):
+        m.plan_many([(s["start"], s["goal"])], "no-such-planner")
+
+
 def test_overrides_take_effect(prepared):
     m, s, _ = prepared["sparse/map1.png"]
     start, goal = s["start"], s["goal"]
