@@ -53,6 +53,42 @@ def balanced_loss(logits, target, pos_weight):
     return bce + dice.mean()
 
 
+def corner_cells(x):
+    """(N, 1, H, W) bool: the convex corners of each input's planning grid (channel 1,
+    occupied), by the rule of cnrrt-corners: a free cell with exactly one occupied cell among
+    its 8 neighbours, cells outside the map counting as occupied. The rule is invariant under
+    the 8 square symmetries, so it holds for augmented inputs too."""
+    occ = x[:, 1:2]
+    padded = F.pad(occ, (1, 1, 1, 1), value=1.0)
+    around = F.conv2d(padded, torch.ones(1, 1, 3, 3, dtype=x.dtype)) - occ
+    return (occ < 0.5) & (around.round() == 1)
+
+
+def corner_loss(logits, target, x, pos_weight):
+    """Class-balanced BCE of the waypoint channel at the convex corners only: the cells
+    Convex-Neural RRT* reads the waypoint mask at (a corner is predicted when its cell is in
+    the mask), so the network is taught exactly the decision the planner uses.
+    `pos_weight` = sqrt(negatives / positives) among the training corners."""
+    at = corner_cells(x)[:, 0]
+    if not at.any():
+        return logits.sum() * 0.0
+    return F.binary_cross_entropy_with_logits(
+        logits[:, 0][at], target[:, 0][at], pos_weight=pos_weight
+    )
+
+
+@torch.no_grad()
+def corner_share(data, idx, batch=64):
+    """The share of convex corners inside the waypoint label over `idx` (for pos_weight)."""
+    pos = total = 0
+    for s in range(0, len(idx), batch):
+        x, y = data.batch(idx[s : s + batch])
+        at = corner_cells(x)[:, 0]
+        pos += int((y[:, 0][at] >= 0.5).sum())
+        total += int(at.sum())
+    return pos / max(total, 1)
+
+
 @torch.no_grad()
 def evaluate(net, data, idx, batch=32, offset=None):
     """IoU of each mask (over the split's pixels) and recall of LTA* waypoints: the share of
@@ -63,12 +99,17 @@ def evaluate(net, data, idx, batch=32, offset=None):
     inter = np.zeros(2)
     union = np.zeros(2)
     hit = total = 0
+    corners = predicted = predicted_true = 0
     for s in range(0, len(idx), batch):
         chunk = idx[s : s + batch]
         x, y = data.batch(chunk)
         logits = net(x.contiguous(memory_format=torch.channels_last)) + offset.view(1, -1, 1, 1)
         pred = (logits >= 0).numpy()
         y = y.numpy() >= 0.5
+        at = corner_cells(x)[:, 0].numpy()
+        corners += int(at.sum())
+        predicted += int((pred[:, 0] & at).sum())
+        predicted_true += int((pred[:, 0] & at & y[:, 0]).sum())
         inter += (pred & y).sum(axis=(0, 2, 3))
         union += (pred | y).sum(axis=(0, 2, 3))
         for j, i in enumerate(chunk):
@@ -82,6 +123,11 @@ def evaluate(net, data, idx, batch=32, offset=None):
         "path_iou": float(iou[1]),
         "waypoint_recall": hit / max(total, 1),
         "waypoints": total,
+        # The corners Convex-Neural RRT* would call predicted: how many per sample, and the
+        # share of them inside the label (its precision at the cells it reads).
+        "predicted_corners_per_sample": predicted / max(len(idx), 1),
+        "corner_precision": predicted_true / max(predicted, 1),
+        "corners_per_sample": corners / max(len(idx), 1),
         "samples": int(len(idx)),
     }
 
@@ -148,6 +194,8 @@ def main():
     # profile's Convex-Neural RRT* fail more (docs/decisions.md, "The second guidance model").
     ap.add_argument("--recall-target", type=float, default=0.0,
                     help="shift the waypoint logits so this share of the validation split's LTA* waypoints is covered at 0.5 (0: no shift)")
+    ap.add_argument("--corner-weight", type=float, default=0.0,
+                    help="weight of a waypoint BCE term at the convex corners only (0: off, the loss of the first 12 epochs)")
     ap.add_argument("--resume", type=Path, default=None, help="checkpoint.pt to continue from")
     ap.add_argument("--max-minutes", type=float, default=0, help="stop after the epoch that ends past this (0: no limit)")
     ap.add_argument("--lr", type=float, default=1e-3)
@@ -176,6 +224,12 @@ def main():
         flush=True,
     )
 
+    corner_pos_weight = None
+    if args.corner_weight:
+        share = corner_share(data, train_idx[:2000])
+        corner_pos_weight = torch.tensor(np.sqrt((1 - share) / max(share, 1e-6)), dtype=torch.float32)
+        print(f"corner term: weight {args.corner_weight}, {share:.4f} of the corners are in the label, "
+              f"pos_weight {float(corner_pos_weight):.2f}", flush=True)
     history, first_epoch, previous_seconds, parts = [], 1, 0.0, []
     resumed = None
     if args.resume:
@@ -212,6 +266,8 @@ def main():
             with torch.autocast("cpu", dtype=torch.bfloat16, enabled=args.bf16):
                 logits = net(x)
             loss = balanced_loss(logits.float(), y, pos_weight)
+            if args.corner_weight:
+                loss = loss + args.corner_weight * corner_loss(logits.float(), y, x, corner_pos_weight)
             opt.zero_grad(set_to_none=True)
             loss.backward()
             opt.step()
@@ -232,7 +288,9 @@ def main():
         history.append(val)
         print(
             f"epoch {epoch}: loss {val['train_loss']:.4f}  val IoU waypoint {val['waypoint_iou']:.3f} "
-            f"path {val['path_iou']:.3f}  waypoint recall {val['waypoint_recall']:.3f}  ({val['seconds']:.0f} s)",
+            f"path {val['path_iou']:.3f}  waypoint recall {val['waypoint_recall']:.3f}  "
+            f"predicted corners {val['predicted_corners_per_sample']:.1f}/{val['corners_per_sample']:.0f} "
+            f"(precision {val['corner_precision']:.3f})  ({val['seconds']:.0f} s)",
             flush=True,
         )
         checkpoint = {
@@ -293,6 +351,9 @@ def main():
             "threads": torch.get_num_threads(),
             "seconds": train_seconds,
             "pos_weight": pos_weight.tolist(),
+            # This part's corner term (each part's command says its own).
+            "corner_weight": args.corner_weight,
+            "corner_pos_weight": float(corner_pos_weight) if corner_pos_weight is not None else None,
             "resumed_from": str(args.resume) if args.resume else None,
             # A resumed call that trains no further epoch (an export at another operating
             # point) adds no part.

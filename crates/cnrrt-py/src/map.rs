@@ -380,21 +380,32 @@ impl Map {
         }
         .parse()?;
         let map = &self.inner;
-        let plans = py.detach(|| -> Result<Vec<(cnrrt::Plan, Duration)>, (usize, PlanError)> {
-            for (i, query) in queries.iter().enumerate() {
-                map.problem(query).map_err(|e| (i, e))?;
-            }
-            queries
-                .iter()
-                .enumerate()
-                .map(|(i, query)| plan_detached(map, query, &settings, &guidance).map_err(|e| (i, e)))
-                .collect()
-        });
+        let plans = py.detach(
+            || -> Result<Vec<(cnrrt::Plan, Duration)>, (usize, PlanError)> {
+                for (i, query) in queries.iter().enumerate() {
+                    map.problem(query).map_err(|e| (i, e))?;
+                }
+                queries
+                    .iter()
+                    .enumerate()
+                    .map(|(i, query)| {
+                        plan_detached(map, query, &settings, &guidance).map_err(|e| (i, e))
+                    })
+                    .collect()
+            },
+        );
         let plans = plans.map_err(|(i, e)| prefix_error(py, e.to_py(), i))?;
         plans
             .into_iter()
             .map(|(plan, call_time)| {
-                PlanResult::new(py, plan, call_time, map.margin(), settings.profile, settings.seed)
+                PlanResult::new(
+                    py,
+                    plan,
+                    call_time,
+                    map.margin(),
+                    settings.profile,
+                    settings.seed,
+                )
             })
             .collect()
     }
