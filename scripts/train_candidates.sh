@@ -1,16 +1,21 @@
 #!/usr/bin/env bash
 # Makes every model of docs/results/guidance.md's table under target/models/, then runs the
 # guidance benchmark on them (writes docs/results/guidance.md and guidance.json):
-#   scripts/train_candidates.sh [dataset folder, default target/dataset]
-# - the candidates, each trained on the same dataset for the same 2 epochs (about 7 and 5
-#   minutes on 2 cores), exported at offset 0 like the shipped model;
-# - the shipped network at the calibrated operating point (recall 0.97 on the validation
-#   split), exported from the committed checkpoint;
-# - the first shipped model, from git history (commit 3ef520f).
-# The dataset is docs/dataset.md's command for the shipped model.
+#   scripts/train_candidates.sh [dataset folder, default target/dataset-berlin-1024]
+# - the architecture candidates, each trained for the same 2 epochs (about 7 and 5 minutes on
+#   2 cores) on the dataset of the shipped network's first 12 epochs (city crops of
+#   Berlin_0_1024 alone; generated here when the folder is missing), exported at offset 0;
+# - the shipped network at the operating point of recall 0.95 on the validation split,
+#   exported from the committed checkpoint;
+# - the two models the shipped one replaces, from git history (commits 3ef520f and 64cf11b).
 set -euo pipefail
-data="${1:-target/dataset}"
+data="${1:-target/dataset-berlin-1024}"
 py=.venv/bin/python
+cargo build --release -p cnrrt-bench -p cnrrt-cli
+if [ ! -e "$data/index.json" ]; then
+    target/release/cnrrt dataset --out "$data" --maps 2500 --pairs 10 \
+        --families thin-walls,maze,curved,rooms,city-crop --cities fixtures/movingai/Berlin_0_1024.map
+fi
 mkdir -p target/models
 for spec in "unet 16 4 v2-2-epochs" "unet 8 4 unet-8-s4-2-epochs"; do
     read -r arch base stride name <<<"$spec"
@@ -19,9 +24,17 @@ for spec in "unet 16 4 v2-2-epochs" "unet 8 4 unet-8-s4-2-epochs"; do
         --arch "$arch" --base "$base" --stem-stride "$stride" --epochs 2
     cp "target/candidates/$name/guidance.onnx" "target/models/$name.onnx"
 done
-$py training/train.py --data "$data" --out target/candidates/v2-recall-0.97 \
-    --resume fixtures/models/checkpoint.pt --epochs 12 --recall-target 0.97
-cp target/candidates/v2-recall-0.97/guidance.onnx target/models/v2-recall-0.97.onnx
+# The shipped network's own dataset (docs/dataset.md's command) for its operating point.
+if [ ! -e target/dataset/index.json ]; then
+    target/release/cnrrt dataset --out target/dataset --maps 2500 --pairs 10 \
+        --families thin-walls,maze,curved,rooms,city-crop \
+        --cities fixtures/movingai/Berlin_0_256.map,fixtures/movingai/Berlin_0_512.map,fixtures/movingai/Berlin_0_1024.map
+fi
+epochs=$($py -c "import json; print(json.load(open('fixtures/models/guidance.json'))['training']['epochs'])")
+$py training/train.py --data target/dataset --out target/candidates/v3-recall-0.95 \
+    --resume fixtures/models/checkpoint.pt --epochs "$epochs" --recall-target 0.95
+cp target/candidates/v3-recall-0.95/guidance.onnx target/models/v3-recall-0.95.onnx
 git show 3ef520f:fixtures/models/guidance.onnx > target/models/first-model.onnx
-cargo build --release -p cnrrt-bench -p cnrrt-cli
-target/release/cnrrt-bench guidance --models fixtures/models/guidance.onnx,target/models/v2-recall-0.97.onnx,target/models/v2-2-epochs.onnx,target/models/unet-8-s4-2-epochs.onnx,target/models/first-model.onnx
+git show 64cf11b:fixtures/models/guidance.onnx > target/models/second-model.onnx
+target/release/cnrrt-bench guidance --models fixtures/models/guidance.onnx,target/models/v3-recall-0.95.onnx,target/models/second-model.onnx,target/models/v2-2-epochs.onnx,target/models/unet-8-s4-2-epochs.onnx,target/models/first-model.onnx \
+    --seeds 5 --collection eval --frames squash,native:512,native:1024 --processes 7

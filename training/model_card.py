@@ -55,12 +55,28 @@ def main():
         f"{h['waypoint_recall']:.3f} | {h['seconds']:.0f} |"
         for h in card["history"]
     )
+    # The first part of this run was a candidate run of scripts/train_candidates.sh, whose
+    # checkpoint predates the record of commands.
+    for part in t.get("parts") or []:
+        if part["command"] == "(not recorded by this checkpoint)":
+            part["command"] = "(the 2-epoch candidate run of scripts/train_candidates.sh; its checkpoint predates the record of commands)"
     parts = t.get("parts") or [{"command": card["command"], "first_epoch": 1, "last_epoch": t["epochs"], "seconds": t["seconds"]}]
     parts_text = "\n".join(
         f"  {i + 1}. epochs {p['first_epoch']}–{p['last_epoch']}, {p['seconds'] / 60:.1f} min: `{p['command']}`"
         for i, p in enumerate(parts)
     )
+    corner_term = (
+        f"; the last part adds the corner term at weight {t['corner_weight']:g} (a class-balanced "
+        f"BCE of the waypoint channel at the convex corners, positive weight "
+        f"{t['corner_pos_weight']:.2f}; `train.py --corner-weight`)"
+        if t.get("corner_weight")
+        else ""
+    )
     families = ", ".join(d.get("families") or []) or "none"
+    # The city files of the crops; datasets written before index.json named them cropped
+    # Berlin_0_1024 alone (docs/dataset.md).
+    city_files = d.get("cities") or ["Berlin_0_1024.map"]
+    crops = ", ".join(f"`{c}`" for c in city_files)
     if op.get("recall_target"):
         operating_point = (
             f"the waypoint logits are shifted by **{op['waypoint_logit_offset']:+.3f}** inside the "
@@ -69,18 +85,20 @@ def main():
             "the path channel is not shifted."
         )
     else:
+        # The shifted export of scripts/train_candidates.sh, when it has run here.
+        shifted_file = ROOT / "target/candidates/v3-recall-0.95/guidance.json"
+        shifted = ""
+        if shifted_file.exists():
+            sop = json.loads(shifted_file.read_text())["operating_point"]
+            shifted = (f" ({sop['validation']['waypoint_recall']:.2f} on the validation split at "
+                       f"{sop['waypoint_logit_offset']:+.2f})")
         operating_point = (
             "the network's own probabilities at threshold 0.5 (no logit shift, `train.py "
-            "--recall-target 0`). Shifting the waypoint logits buys recall (0.97 on the "
-            "validation split at +5.35) but costs the paper profile's Convex-Neural RRT* "
-            "success; the choice was made on the tuning collection (docs/decisions.md, \"The "
-            "second guidance model\"; the shifted model is a row of the candidate table)."
+            f"--recall-target 0`). Shifting the waypoint logits buys recall{shifted} but costs "
+            "the paper profile's Convex-Neural RRT* success; the choice was made on the tuning "
+            "collection (docs/decisions.md, \"City crops at three scales\"; the shifted model "
+            "is a row of the candidate table)."
         )
-    # The first part of this run was a candidate run of scripts/train_candidates.sh, whose
-    # checkpoint predates the record of commands.
-    for part in t.get("parts") or []:
-        if part["command"] == "(not recorded by this checkpoint)":
-            part["command"] = "(the 2-epoch candidate run of scripts/train_candidates.sh; its checkpoint predates the record of commands)"
     speed = (
         f"- Inference on one 224×224 map, one core (tract 0.23, criterion median of "
         f"`cargo bench -p cnrrt-predict --bench predict`): **{infer:.2f} ms**; loading, optimising "
@@ -114,7 +132,7 @@ which the training command writes, `docs/results/guidance.md`, which
 - `cnrrt dataset` with families {families} (docs/dataset.md has the command; first seed
   {d['first_seed']}): {d['maps']} maps of 224×224 — the generator's sparse, medium and hard
   polygon maps, and the families thin walls, mazes (1–3-cell walls), curved obstacles, rooms
-  joined by doors, and 224 × 224 crops of the Berlin street map at native scale in 8
+  joined by doors, and 224 × 224 crops of {crops} in turn, at each map's own scale, in 8
   orientations — up to 10 valid, reachable start–goal pairs each, {d['samples']} samples,
   generated in {d['generation_seconds']:.0f} s on 2 cores.
 - Cities: Berlin is trained on; Boston and Paris are held out (they are the city-crop
@@ -132,6 +150,8 @@ which the training command writes, `docs/results/guidance.md`, which
 - One command trains, calibrates, exports and writes the record this card reads; this model was
   trained in {len(parts)} part(s), each resuming the checkpoint the previous one wrote:
 {parts_text}
+  Each part's command names the dataset folder it read; docs/dataset.md gives the command
+  that wrote each dataset.
 - To continue training: `.venv/bin/python training/train.py --data target/dataset --out
   fixtures/models --resume fixtures/models/checkpoint.pt --epochs N` (N = the total epochs
   wanted). The committed `fixtures/models/checkpoint.pt` holds the weights, Adam's state, the
@@ -139,7 +159,7 @@ which the training command writes, `docs/results/guidance.md`, which
   made; `--max-minutes M` ends a part after the first epoch past M minutes.
 - Adam, learning rate {t['lr']} (the paper's), batch {t['batch']}, {t['epochs']} epochs in all, seed
   {t['seed']}, the 8 square symmetries as augmentation; loss = BCE with positive weights
-  {', '.join(f'{w:.1f}' for w in t['pos_weight'])} (√(negatives/positives) per channel) + soft Dice.
+  {', '.join(f'{w:.1f}' for w in t['pos_weight'])} (√(negatives/positives) per channel) + soft Dice{corner_term}.
 - float32 on {t['threads']} CPU threads ({'bfloat16 autocast' if t['bf16_autocast'] else 'no bfloat16: it is 7× slower on this CPU'}):
   {t['seconds'] / 60:.1f} minutes of training in all. Versions: {', '.join(f'{k} {v}' for k, v in card['versions'].items())}.
 
@@ -159,11 +179,14 @@ which the training command writes, `docs/results/guidance.md`, which
 
 ## Candidate architectures
 From `docs/results/guidance.md` (`scripts/train_candidates.sh` makes every model and runs it).
-`v2-2-epochs` and `unet-8-s4-2-epochs` were trained on this dataset for the same 2 epochs;
-the shipped model is `v2-2-epochs` trained on to 12 epochs (its history above);
-`v2-recall-0.97` is the shipped network with the waypoint logits shifted to cover 97 % of the
-validation split's waypoints; `first-model` is the model this one replaces (the stride-2,
-base-12 U-Net trained on 6 344 polygon-map samples). The time of architectures not trained
+`v2-2-epochs` and `unet-8-s4-2-epochs` were trained for the same 2 epochs on the dataset of
+the shipped network's first 12 epochs (city crops of Berlin_0_1024 alone); the shipped model
+is `v2-2-epochs` trained on to 12 epochs there and 4 more on this card's dataset with the
+corner term (its history above); `v3-recall-0.95` is the shipped network with the waypoint
+logits shifted to cover 95 % of the validation split's waypoints; `second-model` is the
+model this one replaces (the same network after its 12 epochs, docs/decisions.md "City
+crops at three scales") and `first-model` the one before it (the stride-2, base-12 U-Net
+trained on 6 344 polygon-map samples). The time of architectures not trained
 (random weights: the time does not depend on them) is in docs/decisions.md
 (`scripts/candidate_timings.sh`).
 

@@ -339,6 +339,8 @@ def main():
             "test_samples": int(len(test_idx)),
             "first_seed": data.index["first_seed"],
             "families": data.index.get("families", []),
+            # Older datasets did not record their city files.
+            "cities": data.index.get("cities"),
             "generation_seconds": data.index["generation_seconds"],
         },
         "training": {

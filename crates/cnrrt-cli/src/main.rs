@@ -152,8 +152,9 @@ enum Command {
         /// city-crop); none by default.
         #[arg(long, value_delimiter = ',')]
         families: Vec<cnrrt_grid::families::Family>,
-        /// City maps the city-crop family crops (comma-separated files), e.g.
-        /// fixtures/movingai/Berlin_0_1024.map.
+        /// City maps the city-crop family crops, in turn (comma-separated files), e.g. Berlin at
+        /// three scales: fixtures/movingai/Berlin_0_256.map,…/Berlin_0_512.map,…/Berlin_0_1024.map.
+        /// index.json names each crop's file.
         #[arg(long, value_delimiter = ',')]
         cities: Vec<PathBuf>,
     },
@@ -420,6 +421,15 @@ fn run(cli: Cli) -> Result<(), Failure> {
             families,
             cities,
         } => {
+            let city_names = cities
+                .iter()
+                .map(|p| {
+                    p.file_name()
+                        .unwrap_or(p.as_os_str())
+                        .to_string_lossy()
+                        .into_owned()
+                })
+                .collect();
             let cities = cities.iter().map(load).collect::<Result<Vec<_>, _>>()?;
             let options = cnrrt_dataset::DatasetOptions {
                 maps,
@@ -427,6 +437,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 first_seed,
                 families,
                 cities,
+                city_names,
                 ..Default::default()
             };
             let bar = cnrrt_dataset::progress_bar(maps, "maps");

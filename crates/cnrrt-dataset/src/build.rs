@@ -18,8 +18,12 @@ pub struct DatasetOptions {
     /// Map families mixed in after the three densities (none by default, the paper's data).
     /// [`Family::CityCrop`] crops `cities` in turn and needs at least one.
     pub families: Vec<Family>,
-    /// Source maps of the city crops (large street maps, e.g. Berlin_0_1024).
+    /// Source maps of the city crops (street maps, e.g. Berlin_0_256 … Berlin_0_1024): city
+    /// crop `k` of the dataset crops `cities[k % cities.len()]`.
     pub cities: Vec<OccupancyGrid>,
+    /// Names of `cities`, in the same order, written to `index.json` so a dataset says which
+    /// city and scale each crop came from (a missing name is written as `city k`).
+    pub city_names: Vec<String>,
     /// Start–goal pairs per map (paper: 10).
     pub pairs_per_map: usize,
     /// Seed of the first map; map `i` uses `first_seed + i`. The default, 10 000, keeps clear
@@ -35,6 +39,7 @@ impl Default for DatasetOptions {
             maps: 400,
             families: Vec::new(),
             cities: Vec::new(),
+            city_names: Vec::new(),
             pairs_per_map: 10,
             first_seed: 10_000,
             generator: GeneratorOptions::default(),
@@ -153,14 +158,27 @@ pub enum DatasetError {
     },
 }
 
+/// The index into `o.cities` of map `i`, when map `i` is a city crop: the crops take the
+/// cities in turn.
+fn city_of(i: usize, o: &DatasetOptions) -> usize {
+    (i / (3 + o.families.len())) % o.cities.len().max(1)
+}
+
+/// The name `index.json` gives city `k`.
+fn city_name(k: usize, o: &DatasetOptions) -> String {
+    o.city_names
+        .get(k)
+        .cloned()
+        .unwrap_or_else(|| format!("city {k}"))
+}
+
 fn make_map(i: usize, o: &DatasetOptions) -> Result<(MapRecord, Vec<Sample>), DatasetError> {
     let kind = MapKind::of(i, &o.families);
     let seed = o.first_seed + i as u64;
     let planning = match kind {
         MapKind::Polygons(density) => generate_map(density, seed, &o.generator)?.planning,
         MapKind::Family(Family::CityCrop) => {
-            let crops = (i / (3 + o.families.len())) % o.cities.len().max(1);
-            let city = o.cities.get(crops).ok_or(DatasetError::NoCity)?;
+            let city = o.cities.get(city_of(i, o)).ok_or(DatasetError::NoCity)?;
             city_crop(city, seed, &o.generator)?.planning
         }
         MapKind::Family(family) => generate_family_map(family, seed, &o.generator)?.planning,
@@ -249,6 +267,7 @@ struct Index<'a> {
     margin: f64,
     first_seed: u64,
     families: Vec<&'static str>,
+    cities: Vec<String>,
     generation_seconds: f64,
     encoding: &'static str,
     files: serde_json::Value,
@@ -359,6 +378,9 @@ pub fn write(data: &Dataset, dir: &Path) -> Result<(), DatasetError> {
         margin: data.options.generator.margin,
         first_seed: data.options.first_seed,
         families: data.options.families.iter().map(|f| f.name()).collect(),
+        cities: (0..data.options.cities.len())
+            .map(|k| city_name(k, &data.options))
+            .collect(),
         generation_seconds: data.seconds,
         encoding: "3 channels: free, occupied (planning grid), start/goal discs of radius 3",
         files: serde_json::json!({
@@ -377,10 +399,17 @@ pub fn write(data: &Dataset, dir: &Path) -> Result<(), DatasetError> {
         map_list: data
             .maps
             .iter()
-            .map(|m| match m.kind {
+            .enumerate()
+            .map(|(i, m)| match m.kind {
                 MapKind::Polygons(d) => {
                     serde_json::json!({"density": d, "seed": m.seed, "split": m.split})
                 }
+                MapKind::Family(f @ Family::CityCrop) => serde_json::json!({
+                    "family": f,
+                    "city": city_name(city_of(i, &data.options), &data.options),
+                    "seed": m.seed,
+                    "split": m.split,
+                }),
                 MapKind::Family(f) => {
                     serde_json::json!({"family": f, "seed": m.seed, "split": m.split})
                 }

@@ -168,39 +168,59 @@ fn files_are_valid_npy_with_the_documented_shapes() {
 }
 
 /// With families, the map kinds cycle densities then families, each map is the family
-/// generator's map for its seed, every label comes from a valid LTA* path, and city crops
-/// without a source are a typed error.
+/// generator's map for its seed, city crops take the cities in turn and index.json names the
+/// city of each, every label comes from a valid LTA* path, and city crops without a source are
+/// a typed error.
 #[test]
 fn families_mix_in_and_regenerate_from_their_seeds() {
     use cnrrt_dataset::{DatasetError, MapKind};
     use cnrrt_grid::families::{Family, city_crop, generate_family_map};
-    let city = OccupancyGrid::from_fn(300, 260, |r, c| r % 37 < 6 && c % 41 > 12).unwrap();
+    let cities = vec![
+        OccupancyGrid::from_fn(300, 260, |r, c| r % 37 < 6 && c % 41 > 12).unwrap(),
+        OccupancyGrid::from_fn(240, 240, |r, c| r % 19 < 3 && c % 23 > 5).unwrap(),
+    ];
+    let names = ["wide.map".to_string(), "narrow.map".to_string()];
     let options = DatasetOptions {
         maps: 16,
         pairs_per_map: 2,
         families: vec![Family::Maze, Family::CityCrop],
-        cities: vec![city.clone()],
+        cities: cities.clone(),
+        city_names: names.to_vec(),
         ..DatasetOptions::default()
     };
     let data = build(&options, |_| {}).unwrap();
+    let dir = std::env::temp_dir().join(format!("cnrrt-dataset-cities-{}", std::process::id()));
+    write(&data, &dir).unwrap();
+    let index: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("index.json")).unwrap()).unwrap();
+    assert_eq!(index["cities"], serde_json::json!(names));
     let g = &options.generator;
+    let mut crops = 0;
     for (i, m) in data.maps.iter().enumerate() {
         let seed = options.first_seed + i as u64;
         assert_eq!(m.seed, seed);
+        let entry = &index["map_list"][i];
         match (i % 5, m.kind) {
             (3, MapKind::Family(Family::Maze)) => {
                 assert_eq!(
                     m.planning,
                     generate_family_map(Family::Maze, seed, g).unwrap().planning
-                )
+                );
+                assert!(entry.get("city").is_none());
             }
             (4, MapKind::Family(Family::CityCrop)) => {
-                assert_eq!(m.planning, city_crop(&city, seed, g).unwrap().planning)
+                // The k-th crop is cut from city k mod 2, and the index says which.
+                let k = crops % cities.len();
+                assert_eq!(m.planning, city_crop(&cities[k], seed, g).unwrap().planning);
+                assert_eq!(entry["city"], names[k].as_str());
+                crops += 1;
             }
             (k, MapKind::Polygons(_)) if k < 3 => {}
             (k, kind) => panic!("map {i} (slot {k}) is {kind:?}"),
         }
     }
+    assert_eq!(crops, 3);
+    let _ = std::fs::remove_dir_all(&dir);
     for s in &data.samples {
         let planning = &data.maps[s.map].planning;
         let mut path = vec![s.start];
