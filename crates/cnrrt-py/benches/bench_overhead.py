@@ -19,7 +19,7 @@ markdown table with the parameters it used:
 (c) GIL release: a fixed, seeded list of queries on one prepared Map, planned serially and
     by a ThreadPoolExecutor; wall times and speed-up (the results are checked to be equal).
 (d) The overhead of a tiny call right after a model-guided plan, against right after another
-    tiny call.
+    tiny call, after a NumPy matrix product, and after the same product on a worker thread.
 (e) The same queries planned by a Python loop of `Map.plan` and by one `Map.plan_many`, whose
     loop runs in Rust: the per-query difference is the whole cost of calling from Python, the
     figure issue 18's target is about.
@@ -34,9 +34,11 @@ import json
 import os
 import platform
 import statistics
+import queue
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
@@ -256,8 +258,18 @@ def after_inference_part(root: Path, rounds: int) -> str:
     tiny = cnrrt.Map(np.zeros((8, 8), dtype=bool), 0.0)
     model = cnrrt.Model()
     clock = time.perf_counter
-    model_over, after_model, after_tiny, after_numpy = [], [], [], []
+    model_over, after_model, after_tiny, after_numpy, after_thread = [], [], [], [], []
     product = np.random.default_rng(0).random((600, 600), dtype=np.float32)
+    # A waiting worker thread: if the cost were this core's cache, running the product on
+    # another thread (scheduled on the idle core) while the caller waits would spare it.
+    jobs, finished = queue.SimpleQueue(), queue.SimpleQueue()
+
+    def worker():
+        while (job := jobs.get()) is not None:
+            finished.put(job())
+
+    helper = threading.Thread(target=worker, daemon=True)
+    helper.start()
     for _ in range(rounds):
         t = clock()
         r = m.plan(s["start"], s["goal"], "neural-rrt-star", 1, model=model)
@@ -270,11 +282,20 @@ def after_inference_part(root: Path, rounds: int) -> str:
         t = clock()
         r = tiny.plan((1, 1), (6, 6), "lta-star")
         after_numpy.append(clock() - t - r.call_time)
+        jobs.put(lambda: product @ product)
+        finished.get()
+        t = clock()
+        r = tiny.plan((1, 1), (6, 6), "lta-star")
+        after_thread.append(clock() - t - r.call_time)
+    jobs.put(None)
+    helper.join()
     rows = [
         ["Map.plan, neural-rrt-star with the model, hard/map1", us(median(model_over))],
         ["Map.plan, lta-star on 8x8, right after it", us(median(after_model))],
         ["Map.plan, lta-star on 8x8, right after another such call", us(median(after_tiny))],
         ["Map.plan, lta-star on 8x8, right after a 600x600 float32 NumPy matrix product", us(median(after_numpy))],
+        ["Map.plan, lta-star on 8x8, right after the same product on a worker thread the caller waited for",
+         us(median(after_thread))],
     ]
     return "\n\n".join(
         [
@@ -284,7 +305,9 @@ def after_inference_part(root: Path, rounds: int) -> str:
             "after a NumPy matrix product that runs no cnrrt code, so most of the model calls' overhead is "
             "not work the binding does for them: it is the state heavy SIMD work leaves the core in "
             "(caches, predictors, clock), paid by whatever Python runs next (glibc's trim and mmap "
-            "thresholds raised made no difference).",
+            "thresholds raised made no difference). Moving the product to a worker thread while the "
+            "caller waits does not spare the caller (last row), so running each plan on a helper "
+            "thread inside `Map.plan` would not remove it either; `Map.plan_many` does.",
         ]
     )
 
