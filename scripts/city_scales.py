@@ -3,7 +3,8 @@
 scales"): for each Moving AI map of fixtures/movingai, over 20 crops at seeded offsets, the
 occupied share, the convex cells per crop (the 3 x 3 rule of cnrrt-corners on the raw grid:
 a free cell with exactly one occupied cell among its 8 neighbours, outside the crop counting
-as occupied) and the median length of a free run along a row.
+as occupied) and the median length of a free run along a row (a run ends at an obstacle
+or at the crop's edge).
 
     python3 scripts/city_scales.py        # standard library only, a few seconds
 """
@@ -45,6 +46,8 @@ def crop_stats(grid, seed=1):
                 run += 1
                 around = sum(blocked(r + dr, c + dc) for dr in (-1, 0, 1) for dc in (-1, 0, 1) if dr or dc)
                 corners += around == 1
+            if run:  # a run that reaches the crop's edge counts too
+                runs.append(run)
     runs.sort()
     return occupied / (CROPS * CROP * CROP), corners / CROPS, runs[len(runs) // 2]
 

@@ -72,6 +72,8 @@ def main():
         if t.get("corner_weight")
         else ""
     )
+    # Continuing keeps the last part's loss.
+    corner_flag = f" --corner-weight {t['corner_weight']:g}" if t.get("corner_weight") else ""
     families = ", ".join(d.get("families") or []) or "none"
     # The city files of the crops; datasets written before index.json named them cropped
     # Berlin_0_1024 alone (docs/dataset.md).
@@ -150,10 +152,11 @@ which the training command writes, `docs/results/guidance.md`, which
 - One command trains, calibrates, exports and writes the record this card reads; this model was
   trained in {len(parts)} part(s), each resuming the checkpoint the previous one wrote:
 {parts_text}
-  Each part's command names the dataset folder it read; docs/dataset.md gives the command
-  that wrote each dataset.
+  Each part's command names the dataset folder it read at the time; docs/dataset.md gives
+  the command that wrote each dataset (the parts before the three-scale city crops read its
+  earlier command's data).
 - To continue training: `.venv/bin/python training/train.py --data target/dataset --out
-  fixtures/models --resume fixtures/models/checkpoint.pt --epochs N` (N = the total epochs
+  fixtures/models --resume fixtures/models/checkpoint.pt --epochs N{corner_flag}` (N = the total epochs
   wanted). The committed `fixtures/models/checkpoint.pt` holds the weights, Adam's state, the
   random state and the history, so the continued run is the run a longer schedule would have
   made; `--max-minutes M` ends a part after the first epoch past M minutes.

@@ -193,6 +193,7 @@ fn families_mix_in_and_regenerate_from_their_seeds() {
     write(&data, &dir).unwrap();
     let index: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("index.json")).unwrap()).unwrap();
+    let _ = std::fs::remove_dir_all(&dir);
     assert_eq!(index["cities"], serde_json::json!(names));
     let g = &options.generator;
     let mut crops = 0;
@@ -215,12 +216,11 @@ fn families_mix_in_and_regenerate_from_their_seeds() {
                 assert_eq!(entry["city"], names[k].as_str());
                 crops += 1;
             }
-            (k, MapKind::Polygons(_)) if k < 3 => {}
+            (k, MapKind::Polygons(_)) if k < 3 => assert!(entry.get("city").is_none()),
             (k, kind) => panic!("map {i} (slot {k}) is {kind:?}"),
         }
     }
     assert_eq!(crops, 3);
-    let _ = std::fs::remove_dir_all(&dir);
     for s in &data.samples {
         let planning = &data.maps[s.map].planning;
         let mut path = vec![s.start];

@@ -286,10 +286,11 @@ pub fn guidance(args: GuidanceArgs) -> Result<(), Failure> {
         "# Guidance models compared ({} collection)\n",
         args.collection
     )?;
-    writeln!(
-        md,
-        "Regenerate: `{command}` (`scripts/train_candidates.sh` makes the models under `target/models/` and runs this).\n"
-    )?;
+    let maker = match args.collection {
+        Collection::Eval => "`scripts/train_candidates.sh` makes the models under `target/models/`",
+        Collection::Tune => "`scripts/three_scales.sh` makes the models under `target/candidates/`",
+    };
+    writeln!(md, "Regenerate: `{command}` ({maker} and runs this).\n")?;
     writeln!(md, "Machine: {}.\n", provenance())?;
     writeln!(
         md,
@@ -441,7 +442,7 @@ pub fn guidance(args: GuidanceArgs) -> Result<(), Failure> {
         "{} ({} queries per size, margin 0). Inference is the median per query (its first run at a new frame size includes optimising the plan for that size); Neural RRT* and Neural Informed RRT* use the path region, Convex-Neural RRT* the waypoint region.\n",
         match collection {
             Collection::Eval =>
-                "The Berlin street maps of `fixtures/movingai`, their longest queries. Berlin is a training city (the dataset crops 224 × 224 windows from the 1024 map), so these maps are not held out; Boston and Paris are (the city-crop family above)",
+                "The Berlin street maps of `fixtures/movingai`, their longest queries. Berlin is a training city (the dataset crops 224 × 224 windows from its 256, 512 and 1024 maps), so these maps are not held out; Boston and Paris are (the city-crop family above)",
             Collection::Tune =>
                 "The tuning collection's stand-in for street maps: generated planning grids scaled up 1×, 2× and 4× (sets named by their size)",
         },
