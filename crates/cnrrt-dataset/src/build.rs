@@ -378,9 +378,14 @@ pub fn write(data: &Dataset, dir: &Path) -> Result<(), DatasetError> {
         margin: data.options.generator.margin,
         first_seed: data.options.first_seed,
         families: data.options.families.iter().map(|f| f.name()).collect(),
-        cities: (0..data.options.cities.len())
-            .map(|k| city_name(k, &data.options))
-            .collect(),
+        // Only the cities a crop was cut from: none when the city-crop family is not used.
+        cities: if data.options.families.contains(&Family::CityCrop) {
+            (0..data.options.cities.len())
+                .map(|k| city_name(k, &data.options))
+                .collect()
+        } else {
+            Vec::new()
+        },
         generation_seconds: data.seconds,
         encoding: "3 channels: free, occupied (planning grid), start/goal discs of radius 3",
         files: serde_json::json!({
