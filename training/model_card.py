@@ -50,6 +50,20 @@ def main():
     load = median_ms("predictor_load/load_and_optimise")
     guidance_md = ROOT / "docs/results/guidance.md"
     guidance = guidance_md.read_text() if guidance_md.exists() else ""
+    # The three sets of lowest recall in the benchmark's per-set table (set | recall | ...).
+    per_set = []
+    for line in section(guidance, "`fixtures/models/guidance.onnx` per set").splitlines():
+        cells = [c.strip() for c in line.strip().strip("|").split("|")]
+        if len(cells) > 2:
+            try:
+                per_set.append((float(cells[1]), cells[0]))
+            except ValueError:
+                pass
+    lowest_sets = (
+        ", ".join(f"{name} ({recall:.2f})" for recall, name in sorted(per_set)[:3])
+        if per_set
+        else "the sets of docs/results/guidance.md"
+    )
     hist = "\n".join(
         f"| {h['epoch']} | {h['train_loss']:.4f} | {h['waypoint_iou']:.3f} | {h['path_iou']:.3f} | "
         f"{h['waypoint_recall']:.3f} | {h['seconds']:.0f} |"
@@ -219,8 +233,8 @@ encoder; nothing pretrained can be downloaded here and training must fit two CPU
 ## Known limits
 - The planners check every edge exactly, so a poor prediction costs time or length, never
   validity.
-- At threshold 0.5 the model misses some LTA* waypoints, most on the hard fixtures, mazes and
-  the held-out city crops (docs/results/guidance.md has recall per set). Under the paper
+- At threshold 0.5 the model misses some LTA* waypoints, most on {lowest_sets}
+  (docs/results/guidance.md has recall per set). Under the paper
   profile, Convex-Neural RRT* then fails more often than with the label as its mask. The
   practical profile does not depend on it: 100 % with this model, the others and the label.
 - At native resolution the network's view is its receptive field, not the whole map: on a
