@@ -5,7 +5,8 @@
 //! Two collections of problems exist, and settings are chosen only on the first:
 //! - **tune**: made on the fly from seeds no evaluation set uses (polygon maps of seeds
 //!   50 000+, synthetic family maps of seeds 60 000+, and generated planning grids of seeds
-//!   70 000+ scaled up 1×, 2× and 4× in place of the street maps). No city is tuned on, so
+//!   70 000+ scaled up 1×, 2× and 4× in place of the street maps, and family maps drawn at
+//!   448 and 896 cells a side from seeds 75 000+ and 76 000+). No city is tuned on, so
 //!   the city crops and the Berlin maps are held out entirely;
 //! - **eval**: the committed files (`fixtures/maps`, `fixtures/families`, and the Berlin maps
 //!   of `fixtures/movingai` at 256, 512 and 1024).
@@ -262,6 +263,31 @@ pub fn collection_problems(
                         0.0,
                         up(s),
                         up(g),
+                    )?);
+                }
+            }
+            // Large maps drawn at their own size (`large-448`, `large-896`): the synthetic
+            // families' 1–3-cell walls and 10–30-cell doors and gaps at full resolution, which
+            // squashing cannot recover exactly as it does the scaled grids above.
+            for (size, first_seed) in [(448usize, 75_000u64), (896, 76_000)] {
+                let large = GeneratorOptions {
+                    width: size,
+                    height: size,
+                    min_distance: 0.45 * ((2 * size * size) as f64).sqrt(),
+                    ..opts.clone()
+                };
+                for i in 0..movingai_queries as u64 {
+                    let family = Family::SYNTHETIC[i as usize % Family::SYNTHETIC.len()];
+                    let seed = first_seed + i;
+                    let m = generate_family_map(family, seed, &large)
+                        .map_err(|e| fail(Path::new("generator"), e))?;
+                    out.push(query(
+                        &format!("large-{size}"),
+                        format!("{family}/{seed}@{size}"),
+                        m.raw,
+                        m.margin,
+                        m.start,
+                        m.goal,
                     )?);
                 }
             }

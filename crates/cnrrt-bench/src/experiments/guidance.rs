@@ -257,8 +257,9 @@ pub fn guidance(args: GuidanceArgs) -> Result<(), Failure> {
     }
     let collection = args.collection;
     let all = collection_problems(collection, 20, 10)?;
-    let (large, small): (Vec<SetProblem>, Vec<SetProblem>) =
-        all.into_iter().partition(|p| p.set.starts_with("movingai"));
+    let (large, small): (Vec<SetProblem>, Vec<SetProblem>) = all
+        .into_iter()
+        .partition(|p| p.set.starts_with("movingai") || p.set.starts_with("large-"));
     let sets = sets_of(&small);
     let variants = convex_variants();
     let label_of = |p: Profile| format!("{} ({p})", PlannerKind::ConvexNeuralRrtStar);
@@ -444,7 +445,7 @@ pub fn guidance(args: GuidanceArgs) -> Result<(), Failure> {
             Collection::Eval =>
                 "The Berlin street maps of `fixtures/movingai`, their longest queries. Berlin is a training city (the dataset crops 224 × 224 windows from its 256, 512 and 1024 maps), so these maps are not held out; Boston and Paris are (the city-crop family above)",
             Collection::Tune =>
-                "The tuning collection's stand-in for street maps: generated planning grids scaled up 1×, 2× and 4× (sets named by their size)",
+                "The tuning collection's stand-ins for street maps: generated planning grids scaled up 1×, 2× and 4× (`movingai-*`, named by their size), and synthetic family maps drawn at 448 and 896 cells a side (`large-*`, margin 2)",
         },
         large.iter().filter(|p| p.set == "movingai-1024").count()
     )?;
