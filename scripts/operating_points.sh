@@ -9,10 +9,8 @@
 set -euo pipefail
 data="${1:-target/dataset-berlin-1024}"
 cargo build --release -p cnrrt-bench -p cnrrt-cli
-if [ ! -e "$data/index.json" ]; then
-    target/release/cnrrt dataset --out "$data" --maps 2500 --pairs 10 \
-        --families thin-walls,maze,curved,rooms,city-crop --cities fixtures/movingai/Berlin_0_1024.map
-fi
+source scripts/datasets.sh
+dataset_berlin_1024 "$data"
 mkdir -p target/operating-points
 git show 64cf11b:fixtures/models/checkpoint.pt > target/operating-points/checkpoint.pt
 git show 64cf11b:fixtures/models/guidance.onnx > target/operating-points/second-model.onnx

@@ -8,9 +8,8 @@
 set -euo pipefail
 py=.venv/bin/python
 cargo build --release -p cnrrt-bench -p cnrrt-cli
-target/release/cnrrt dataset --out target/dataset --maps 2500 --pairs 10 \
-    --families thin-walls,maze,curved,rooms,city-crop \
-    --cities fixtures/movingai/Berlin_0_256.map,fixtures/movingai/Berlin_0_512.map,fixtures/movingai/Berlin_0_1024.map
+source scripts/datasets.sh
+dataset_three_scales target/dataset
 mkdir -p target/candidates
 git show 64cf11b:fixtures/models/checkpoint.pt > target/candidates/second-model.pt
 train() { local name=$1; shift; mkdir -p "target/candidates/$name"

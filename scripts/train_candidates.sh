@@ -12,10 +12,8 @@ set -euo pipefail
 data="${1:-target/dataset-berlin-1024}"
 py=.venv/bin/python
 cargo build --release -p cnrrt-bench -p cnrrt-cli
-if [ ! -e "$data/index.json" ]; then
-    target/release/cnrrt dataset --out "$data" --maps 2500 --pairs 10 \
-        --families thin-walls,maze,curved,rooms,city-crop --cities fixtures/movingai/Berlin_0_1024.map
-fi
+source scripts/datasets.sh
+dataset_berlin_1024 "$data"
 mkdir -p target/models
 for spec in "unet 16 4 v2-2-epochs" "unet 8 4 unet-8-s4-2-epochs"; do
     read -r arch base stride name <<<"$spec"
@@ -25,11 +23,7 @@ for spec in "unet 16 4 v2-2-epochs" "unet 8 4 unet-8-s4-2-epochs"; do
     cp "target/candidates/$name/guidance.onnx" "target/models/$name.onnx"
 done
 # The shipped network's own dataset (docs/dataset.md's command) for its operating point.
-if [ ! -e target/dataset/index.json ]; then
-    target/release/cnrrt dataset --out target/dataset --maps 2500 --pairs 10 \
-        --families thin-walls,maze,curved,rooms,city-crop \
-        --cities fixtures/movingai/Berlin_0_256.map,fixtures/movingai/Berlin_0_512.map,fixtures/movingai/Berlin_0_1024.map
-fi
+dataset_three_scales target/dataset
 epochs=$($py -c "import json; print(json.load(open('fixtures/models/guidance.json'))['training']['epochs'])")
 $py training/train.py --data target/dataset --out target/candidates/v3-recall-0.95 \
     --resume fixtures/models/checkpoint.pt --epochs "$epochs" --recall-target 0.95

@@ -1,0 +1,19 @@
+# The two guidance datasets of docs/dataset.md, written once for the scripts that source this
+# file (after `cargo build --release -p cnrrt-cli`). Each writes its folder unless the
+# folder's index.json already records exactly these city files (a folder from before
+# index.json named its cities is written again).
+#   source scripts/datasets.sh; dataset_three_scales target/dataset
+cities_three_scales=fixtures/movingai/Berlin_0_256.map,fixtures/movingai/Berlin_0_512.map,fixtures/movingai/Berlin_0_1024.map
+
+write_dataset() { # folder, city files (comma-separated)
+    local want names
+    want=$(tr ',' '\n' <<<"$2" | xargs -n1 basename | paste -sd, -)
+    names=$(python3 -c 'import json,sys; print(",".join(json.load(open(sys.argv[1])).get("cities") or []))' \
+        "$1/index.json" 2>/dev/null || true)
+    [ "$names" = "$want" ] || target/release/cnrrt dataset --out "$1" --maps 2500 --pairs 10 \
+        --families thin-walls,maze,curved,rooms,city-crop --cities "$2"
+}
+# The shipped model's dataset: Berlin crops at 256, 512 and 1024 cells a side.
+dataset_three_scales() { write_dataset "$1" "$cities_three_scales"; }
+# The earlier dataset (the shipped network's epochs 1–12, the candidate architectures).
+dataset_berlin_1024() { write_dataset "$1" fixtures/movingai/Berlin_0_1024.map; }
