@@ -3,7 +3,7 @@
 use crate::SamplerOptions;
 use crate::core::{
     ConfigError, ConvexHybrid, CornerSets, Informed, Jitter, Mixture, Neural, NeuralInformed,
-    Point, Problem, Rescue, RrtStar, RrtStarConfig, Sampler, Solution, Uniform,
+    Point, Problem, Rescue, RrtStar, RrtStarConfig, Sampler, Solution, StopReason, Uniform,
 };
 use crate::corners::{CornerPartition, partition_corners};
 #[cfg(feature = "neural")]
@@ -110,12 +110,18 @@ impl PlanOptions {
         Self::with_profile(Profile::Practical, seed)
     }
 
-    /// The RRT* settings a plan of `planner` on `problem` runs with.
-    pub fn config_for(&self, planner: PlannerKind, problem: &Problem) -> RrtStarConfig {
+    /// The RRT* settings a plan of `planner` on `problem` runs with, on `grid`, the grid it
+    /// is planned on.
+    pub fn config_for(
+        &self,
+        planner: PlannerKind,
+        problem: &Problem,
+        grid: &OccupancyGrid,
+    ) -> RrtStarConfig {
         let mut config = self
             .config
             .clone()
-            .unwrap_or_else(|| self.profile.config(planner, problem));
+            .unwrap_or_else(|| self.profile.config(planner, problem, grid));
         config.record_tree |= self.record_tree;
         config
     }
@@ -207,7 +213,10 @@ impl PreparedMap {
     /// - The sampling planners run RRT* with [`PlanOptions::config_for`]; the learned ones
     ///   sample their region of `guidance` ([`PlannerKind::region`]).
     /// - An unreachable goal is a solution without a path, not an error; a bad query, option,
-    ///   mask size or model is a [`PlanError`].
+    ///   mask size or model is a [`PlanError`]. Under [`Profile::Practical`] it is answered
+    ///   at once, with no iterations ([`StopReason::SearchComplete`]), when the start's and
+    ///   the goal's cells lie in different free regions ([`PreparedMap::reaches`]); the
+    ///   paper profile spends its budget first, as the paper's planner would.
     ///
     /// ```
     /// use cnrrt::{Guidance, PlanOptions, PlannerKind, PreparedMap, Query};
@@ -251,8 +260,16 @@ impl PreparedMap {
             plan.solution.elapsed = started.elapsed();
             return Ok(plan);
         }
-        let config = options.config_for(planner, &plan.problem);
+        let config = options.config_for(planner, &plan.problem, self.planning());
         let rrt = RrtStar::new(config.clone())?;
+        if options.profile == Profile::Practical && !self.reaches(&plan.problem) {
+            // The flood fill proves there is no path: say so now rather than after the
+            // whole budget (the paper profile runs its budget, as the paper does).
+            plan.solution = Solution::no_path(0, started.elapsed())
+                .with_stop_reason(StopReason::SearchComplete);
+            plan.config = Some(config);
+            return Ok(plan);
+        }
         let sampler = options.sampler_options();
         let guide = match planner.region() {
             Some(region) => Some(self.guide(planner, region, &plan.problem, guidance, options)?),

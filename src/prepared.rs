@@ -3,8 +3,9 @@
 use crate::PlanError;
 use crate::core::{Point, Problem, ProblemError, Validity};
 use crate::corners::Cell;
-use crate::grid::OccupancyGrid;
+use crate::grid::{OccupancyGrid, Regions};
 use crate::lta::PreparedLta;
+use std::sync::OnceLock;
 use std::time::{Duration, Instant};
 
 /// A start and a goal in the coordinates of docs/conventions.md (`x` along the columns, `y`
@@ -56,6 +57,8 @@ pub struct PreparedMap {
     margin: f64,
     lta: PreparedLta,
     prepare_time: Duration,
+    /// The planning grid's free regions, filled by the first query that asks.
+    regions: OnceLock<Regions>,
 }
 
 const _: () = {
@@ -110,6 +113,7 @@ impl PreparedMap {
             margin,
             lta,
             prepare_time: started.elapsed(),
+            regions: OnceLock::new(),
         })
     }
 
@@ -131,6 +135,30 @@ impl PreparedMap {
     /// The convex corners of [`PreparedMap::planning`] (the 3×3 rule of docs/conventions.md).
     pub fn corners(&self) -> &[Cell] {
         self.lta.corners()
+    }
+
+    /// The free regions of [`PreparedMap::planning`]: two valid points are joined by a valid
+    /// path exactly when their cells share a region. Computed once, on first use (linear in
+    /// the cells).
+    ///
+    /// ```
+    /// use cnrrt::{PreparedMap, grid::OccupancyGrid};
+    /// let map = PreparedMap::new(OccupancyGrid::from_ascii("..#..\n..#..").unwrap(), 0.0).unwrap();
+    /// assert_eq!(map.regions().count(), 2);
+    /// assert!(!map.regions().connected((0, 0), (0, 4)));
+    /// ```
+    pub fn regions(&self) -> &Regions {
+        self.regions.get_or_init(|| Regions::new(self.planning()))
+    }
+
+    /// Whether a valid path can join `problem`'s start and goal on the planning grid (both
+    /// points valid and their cells in one region).
+    pub fn reaches(&self, problem: &Problem) -> bool {
+        let grid = self.planning();
+        match (grid.cell_of(&problem.start), grid.cell_of(&problem.goal)) {
+            (Some(a), Some(b)) => self.regions().connected(a, b),
+            _ => false,
+        }
     }
 
     /// LTA*'s per-map structures ([`PreparedLta::search`] answers a [`Problem`] directly).

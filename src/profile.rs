@@ -1,6 +1,7 @@
 //! The two named configurations of every sampling planner: the paper's, exactly, and the
 //! practical one that the CLI, the facade and the examples use when none is named.
 use crate::core::{EarlyStop, Problem, RrtStarConfig};
+use crate::grid::OccupancyGrid;
 use crate::{PlanError, PlannerKind, RescueRegion, SamplerOptions};
 use std::fmt;
 use std::str::FromStr;
@@ -57,8 +58,8 @@ impl ConfigOverrides {
 /// let map = PreparedMap::new(OccupancyGrid::new(224, 224).unwrap(), 2.0).unwrap();
 /// let problem = map.problem(&Query::from_xy([5.0, 5.0], [200.0, 200.0])).unwrap();
 /// let kind = PlannerKind::ConvexNeuralRrtStar;
-/// assert_eq!(Profile::Paper.config(kind, &problem), kind.paper_config());
-/// assert!(Profile::Practical.config(kind, &problem).tighten);
+/// assert_eq!(Profile::Paper.config(kind, &problem, map.planning()), kind.paper_config());
+/// assert!(Profile::Practical.config(kind, &problem, map.planning()).tighten);
 /// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum Profile {
@@ -87,8 +88,16 @@ pub struct PracticalSettings {
     /// map's area; `None` keeps `r_near` fixed. It keeps the near sets at `O(log n)` nodes, so
     /// a query whose goal is unreachable ends in milliseconds, not seconds.
     pub shrink_factor: Option<f64>,
-    /// Iterations per [`REFERENCE_DIAGONAL`] of start–goal distance (at least 1 000).
+    /// Iterations per [`REFERENCE_DIAGONAL`] of the query's reach: the start–goal
+    /// distance, or `route_weight` times the fewest free-cell steps between them
+    /// ([`crate::grid::grid_steps`]) when that is longer, and at least half the map's
+    /// diagonal (so at least this many iterations).
     pub iterations_per_reference: f64,
+    /// The weight of the free-cell walk in the reach. The walk is at least the shortest
+    /// path's length and at most `√2` times it, so with 1 a maze gets a budget that follows
+    /// its corridors, where the straight distance would give it a fraction; 0 uses the
+    /// distance alone (the earlier rule; docs/decisions.md, "Maps of any size").
+    pub route_weight: f64,
     /// Early stop: the window in iterations (plateau test of the paper, §3.6.1).
     pub plateau_window: usize,
     /// Early stop: the improvement below which the cost has levelled off, relative to the
@@ -118,7 +127,8 @@ impl Default for PracticalSettings {
             step_per_diagonal: 0.1,
             radius_per_step: 1.5,
             shrink_factor: Some(1.0),
-            iterations_per_reference: 8000.0,
+            iterations_per_reference: 32000.0,
+            route_weight: 1.0,
             plateau_window: 150,
             plateau_relative: 1e-4,
             uniform_share: 0.3,
@@ -132,14 +142,42 @@ impl Default for PracticalSettings {
 }
 
 impl PracticalSettings {
-    /// The RRT* settings for `problem`: step and radius follow the map's diagonal, the
-    /// iteration budget the start–goal distance, the plateau test the distance too.
-    pub fn config(&self, problem: &Problem) -> RrtStarConfig {
+    /// The RRT* settings for `problem` on `grid`, the grid it is planned on: step and radius
+    /// follow the map's diagonal, the iteration budget the query's reach (the start–goal
+    /// distance, or the free-cell walk between them when that is longer), the plateau test
+    /// the distance.
+    ///
+    /// ```
+    /// use cnrrt::{PracticalSettings, PreparedMap, Query, grid::OccupancyGrid};
+    /// // Walls across the map from alternate sides: the way from top to bottom zigzags.
+    /// let zigzag = OccupancyGrid::from_fn(300, 300, |r, c| {
+    ///     r % 30 == 15 && if (r / 30) % 2 == 0 { c < 280 } else { c >= 20 }
+    /// }).unwrap();
+    /// let open = OccupancyGrid::new(300, 300).unwrap();
+    /// let query = Query::from_xy([150.0, 2.0], [150.0, 297.0]);
+    /// let budget = |raw: OccupancyGrid| {
+    ///     let map = PreparedMap::new(raw, 1.0).unwrap();
+    ///     let problem = map.problem(&query).unwrap();
+    ///     PracticalSettings::default().config(&problem, map.planning()).max_iterations
+    /// };
+    /// // The walk is about ten widths long: the budget follows it, not the distance.
+    /// assert!(budget(zigzag) > 5 * budget(open));
+    /// ```
+    pub fn config(&self, problem: &Problem, grid: &OccupancyGrid) -> RrtStarConfig {
         let b = &problem.bounds;
         let diagonal = (b.max.x - b.min.x).hypot(b.max.y - b.min.y);
         let distance = (problem.goal - problem.start).norm();
         let step = (self.step_per_diagonal * diagonal).max(5.0);
-        let scale = (distance.max(diagonal * 0.5) / REFERENCE_DIAGONAL).max(1.0);
+        let walk = if self.route_weight > 0.0 {
+            match (grid.cell_of(&problem.start), grid.cell_of(&problem.goal)) {
+                (Some(a), Some(b)) => crate::grid::grid_steps(grid, a, b).unwrap_or(0),
+                _ => 0,
+            }
+        } else {
+            0
+        };
+        let reach = distance.max(self.route_weight * walk as f64);
+        let scale = (reach.max(diagonal * 0.5) / REFERENCE_DIAGONAL).max(1.0);
         RrtStarConfig {
             step,
             radius: self.radius_per_step * step,
@@ -184,11 +222,17 @@ impl Profile {
         }
     }
 
-    /// The RRT* settings of `kind` under this profile for `problem` (LTA* ignores them).
-    pub fn config(self, kind: PlannerKind, problem: &Problem) -> RrtStarConfig {
+    /// The RRT* settings of `kind` under this profile for `problem` on `grid`, the grid it
+    /// is planned on (LTA* ignores them).
+    pub fn config(
+        self,
+        kind: PlannerKind,
+        problem: &Problem,
+        grid: &OccupancyGrid,
+    ) -> RrtStarConfig {
         match self {
             Profile::Paper => kind.paper_config(),
-            Profile::Practical => PracticalSettings::default().config(problem),
+            Profile::Practical => PracticalSettings::default().config(problem, grid),
         }
     }
 

@@ -1,6 +1,6 @@
 //! The practical profile's ingredients, each checked against an independent reference: the
 //! brute-force validity rule, the LTA* optimum, and the paper profile it must leave alone.
-use cnrrt::core::{Point, path_length, reachable_prefix, shortcut_path, tighten_path};
+use cnrrt::core::{Point, StopReason, path_length, reachable_prefix, shortcut_path, tighten_path};
 use cnrrt::grid::families::{Family, generate_family_map};
 use cnrrt::grid::generate::{Density, GeneratorOptions, generate_map};
 use cnrrt::grid::{Mask, OccupancyGrid, reference};
@@ -45,7 +45,10 @@ fn the_paper_profile_is_the_paper_configuration() {
     let raw = OccupancyGrid::new(300, 200).unwrap();
     let q = query_of(raw, 2.0, Point::new(5.0, 5.0), Point::new(290.0, 190.0));
     for kind in PlannerKind::ALL {
-        assert_eq!(Profile::Paper.config(kind, &q.problem), kind.paper_config());
+        assert_eq!(
+            Profile::Paper.config(kind, &q.problem, q.planning()),
+            kind.paper_config()
+        );
     }
     assert_eq!(
         Profile::Paper.sampler_options(),
@@ -60,7 +63,7 @@ fn practical_budgets_follow_the_map_and_the_distance() {
     let config = |side: usize, goal: f64| {
         let raw = OccupancyGrid::new(side, side).unwrap();
         let q = query_of(raw, 0.0, Point::new(1.0, 1.0), Point::new(goal, goal));
-        settings.config(&q.problem)
+        settings.config(&q.problem, q.planning())
     };
     let (small, large) = (config(224, 200.0), config(1024, 1000.0));
     let diagonal = |side: f64| side * std::f64::consts::SQRT_2;
@@ -213,13 +216,64 @@ fn unreachable_goals_end_cleanly_under_the_practical_profile() {
     let q = query_of(raw, 1.0, Point::new(5.0, 30.0), Point::new(75.0, 30.0));
     let mask = Mask::from_fn(80, 60, |r, _| r == 30).unwrap();
     for kind in PlannerKind::ALL {
-        let config = Profile::Practical.config(kind, &q.problem);
         let s = q.with(Profile::Practical, kind, Some(&mask), 1);
         assert!(!s.is_success(), "{kind}");
+        // The flood fill answers before any sample is drawn; the paper profile spends its
+        // budget, as the paper's planner does.
+        assert_eq!(s.stop_reason, StopReason::SearchComplete, "{kind}");
         if kind != PlannerKind::LtaStar {
-            assert!(s.iterations <= config.max_iterations);
+            assert_eq!(s.iterations, 0, "{kind}");
+            let paper = q.with(Profile::Paper, kind, Some(&mask), 1);
+            assert!(!paper.is_success() && paper.iterations > 0, "{kind}");
         }
     }
+}
+
+#[test]
+fn practical_budgets_follow_the_walk_through_a_maze() {
+    // Walls across the map from alternate sides, each leaving a 20-cell gap: any path from
+    // the top to the bottom crosses the map once per band, so it is at least
+    // bands × (width − 2 · gap − margin) long, far more than the straight distance.
+    let (side, band, gap) = (400usize, 40usize, 20usize);
+    let raw = OccupancyGrid::from_fn(side, side, |r, c| {
+        r % band == band / 2
+            && if (r / band) % 2 == 0 {
+                c < side - gap
+            } else {
+                c >= gap
+            }
+    })
+    .unwrap();
+    let q = query_of(raw, 1.0, Point::new(200.0, 2.0), Point::new(200.0, 397.0));
+    let settings = PracticalSettings::default();
+    let config = settings.config(&q.problem, q.planning());
+    let walls = side / band;
+    let shortest_at_least = ((walls - 1) * (side - 2 * gap - 2)) as f64;
+    let per_cell = settings.iterations_per_reference / cnrrt::REFERENCE_DIAGONAL;
+    assert!(config.max_iterations as f64 >= per_cell * shortest_at_least);
+    assert!(config.max_iterations > 5 * by_distance_config(&settings, &q).max_iterations);
+    // On an open map the walk and the distance agree to within √2.
+    let open = query_of(
+        OccupancyGrid::new(side, side).unwrap(),
+        1.0,
+        Point::new(2.0, 2.0),
+        Point::new(397.0, 397.0),
+    );
+    let (walk, straight) = (
+        settings
+            .config(&open.problem, open.planning())
+            .max_iterations as f64,
+        by_distance_config(&settings, &open).max_iterations as f64,
+    );
+    assert!(walk >= straight && walk <= straight * std::f64::consts::SQRT_2 + 1.0);
+}
+
+fn by_distance_config(settings: &PracticalSettings, q: &Case) -> cnrrt::core::RrtStarConfig {
+    PracticalSettings {
+        route_weight: 0.0,
+        ..*settings
+    }
+    .config(&q.problem, q.planning())
 }
 
 /// A path found by the reliability harness (generated sparse map 50016, Convex-Neural RRT*,

@@ -248,7 +248,10 @@ pub fn run(
             if kind.region().is_some() && predictor.is_none() {
                 continue;
             }
-            let mut config = protocol.profile.config(kind, &problem.posed.problem);
+            let mut config =
+                protocol
+                    .profile
+                    .config(kind, &problem.posed.problem, problem.posed.planning());
             config.shortcut |= protocol.shortcut;
             let guided = PlanOptions {
                 profile: protocol.profile,

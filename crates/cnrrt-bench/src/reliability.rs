@@ -9,7 +9,8 @@
 //!   448 and 896 cells a side from seeds 75 000+ and 76 000+). No city is tuned on, so
 //!   the city crops and the Berlin maps are held out entirely;
 //! - **eval**: the committed files (`fixtures/maps`, `fixtures/families`, and the Berlin maps
-//!   of `fixtures/movingai` at 256, 512 and 1024).
+//!   of `fixtures/movingai` at 256, 512 and 1024), and `large-896`: family maps drawn at 896
+//!   cells a side from seeds 86 000+, generated on the fly (the generator is deterministic).
 use crate::Posed;
 use crate::{BenchError, fixture_problems};
 use cnrrt::Query;
@@ -144,6 +145,37 @@ pub fn family_problems(dir: &Path, family: Family) -> Result<Vec<SetProblem>, Be
         .collect()
 }
 
+/// `count` synthetic family maps drawn at `size` cells a side (the families in turn, seeds
+/// `first_seed` on, margin 2), in the set `large-{size}`.
+pub fn large_family_problems(
+    size: usize,
+    first_seed: u64,
+    count: usize,
+) -> Result<Vec<SetProblem>, BenchError> {
+    let large = GeneratorOptions {
+        width: size,
+        height: size,
+        min_distance: 0.45 * ((2 * size * size) as f64).sqrt(),
+        ..GeneratorOptions::default()
+    };
+    (0..count as u64)
+        .map(|i| {
+            let family = Family::SYNTHETIC[i as usize % Family::SYNTHETIC.len()];
+            let seed = first_seed + i;
+            let m = generate_family_map(family, seed, &large)
+                .map_err(|e| fail(Path::new("generator"), e))?;
+            query(
+                &format!("large-{size}"),
+                format!("{family}/{seed}@{size}"),
+                m.raw,
+                m.margin,
+                m.start,
+                m.goal,
+            )
+        })
+        .collect()
+}
+
 /// Every family in evaluation order, city crops last.
 pub const FAMILIES: [Family; 5] = [
     Family::ThinWalls,
@@ -206,6 +238,9 @@ pub fn collection_problems(
                     });
                 }
             }
+            // The large synthetic maps of the tuning collection, from seeds of their own:
+            // generated, not committed (about 2 MB of maps), and held out like the files.
+            out.extend(large_family_problems(896, 86_000, movingai_queries)?);
         }
         Collection::Tune => {
             for density in Density::ALL {
@@ -270,26 +305,7 @@ pub fn collection_problems(
             // families' 1–3-cell walls and 10–30-cell doors and gaps at full resolution, which
             // squashing cannot recover exactly as it does the scaled grids above.
             for (size, first_seed) in [(448usize, 75_000u64), (896, 76_000)] {
-                let large = GeneratorOptions {
-                    width: size,
-                    height: size,
-                    min_distance: 0.45 * ((2 * size * size) as f64).sqrt(),
-                    ..opts.clone()
-                };
-                for i in 0..movingai_queries as u64 {
-                    let family = Family::SYNTHETIC[i as usize % Family::SYNTHETIC.len()];
-                    let seed = first_seed + i;
-                    let m = generate_family_map(family, seed, &large)
-                        .map_err(|e| fail(Path::new("generator"), e))?;
-                    out.push(query(
-                        &format!("large-{size}"),
-                        format!("{family}/{seed}@{size}"),
-                        m.raw,
-                        m.margin,
-                        m.start,
-                        m.goal,
-                    )?);
-                }
+                out.extend(large_family_problems(size, first_seed, movingai_queries)?);
             }
         }
     }
@@ -322,12 +338,16 @@ impl Variant {
 
     /// The plan options for `problem`: the paper's, or the practical profile with this
     /// variant's numbers.
-    pub fn options(&self, problem: &cnrrt::core::Problem) -> PlanOptions {
+    pub fn options(
+        &self,
+        problem: &cnrrt::core::Problem,
+        grid: &cnrrt::grid::OccupancyGrid,
+    ) -> PlanOptions {
         let base = PlanOptions::with_profile(self.profile, 0);
         match self.profile {
             cnrrt::Profile::Paper => base,
             cnrrt::Profile::Practical => PlanOptions {
-                config: Some(self.settings.config(problem)),
+                config: Some(self.settings.config(problem, grid)),
                 sampler: Some(self.settings.sampler_options()),
                 ..base
             },
@@ -533,7 +553,7 @@ pub fn run_reliability(
         // Neural Connect's joined regions (Neural Informed RRT* only), made once per problem.
         let mut connected: Option<cnrrt::Prediction> = None;
         for v in variants {
-            let options = v.options(&p.posed.problem);
+            let options = v.options(&p.posed.problem, p.posed.planning());
             let regions = match (v.kind, source, &options.neural_connect) {
                 (cnrrt::PlannerKind::NeuralInformedRrtStar, MaskSource::Model, Some(connect)) => {
                     if connected.is_none() {

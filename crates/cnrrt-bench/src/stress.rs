@@ -283,7 +283,7 @@ pub fn check_problem(
     let mut solved = Vec::new();
     let seed = problem.index as u64;
     let config_of = |kind: PlannerKind, profile: Profile| {
-        let mut config = profile.config(kind, &q.problem);
+        let mut config = profile.config(kind, &q.problem, q.planning());
         if profile == Profile::Paper {
             config.max_iterations = iterations;
         }

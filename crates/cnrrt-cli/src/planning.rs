@@ -154,7 +154,10 @@ impl<'a> Session<'a> {
 
     /// The plan options for `query` (`None`: the profile's RRT* settings unchecked against a
     /// query, for validation only).
-    fn options(&self, problem: Option<&cnrrt::core::Problem>) -> PlanOptions {
+    fn options(
+        &self,
+        problem: Option<(&cnrrt::core::Problem, &cnrrt::grid::OccupancyGrid)>,
+    ) -> PlanOptions {
         let args = self.args;
         let overrides = cnrrt::ConfigOverrides {
             max_iterations: args.iterations,
@@ -162,8 +165,9 @@ impl<'a> Session<'a> {
             radius: args.radius,
             shortcut: args.shortcut,
         };
-        let config =
-            problem.map(|problem| overrides.apply(args.profile.config(args.planner, problem)));
+        let config = problem.map(|(problem, grid)| {
+            overrides.apply(args.profile.config(args.planner, problem, grid))
+        });
         PlanOptions {
             config,
             sampler: Some(args.sampler()),
@@ -181,7 +185,7 @@ impl<'a> Session<'a> {
             #[cfg(feature = "neural")]
             Source::Model(predictor) => Guidance::Model(predictor),
         };
-        let options = self.options(Some(&problem));
+        let options = self.options(Some((&problem, self.map.planning())));
         Ok(self
             .map
             .plan(self.args.planner, query, guidance, &options)?)

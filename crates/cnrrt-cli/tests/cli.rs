@@ -355,31 +355,37 @@ fn plan_reports_an_unreachable_goal_and_needs_tract_for_the_model() {
     let map = dir.join("split.png");
     cnrrt_grid::io::save_map(&grid, &map).unwrap();
     let map = map.to_str().unwrap();
-    let out = cnrrt(&[
-        "plan",
-        "--map",
-        map,
-        "--start",
-        "3,10",
-        "--goal",
-        "36,10",
-        "--planner",
-        "rrt-star",
-        "--margin",
-        "0",
-        "--iterations",
-        "300",
-        "--json",
-    ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    assert_eq!(v["success"], false);
-    assert_eq!(v["path"], serde_json::json!([]));
-    assert_eq!(v["iterations"], 300);
+    // The practical profile (the default) answers at once from the flood fill; the paper
+    // profile spends its budget first.
+    for (profile, iterations) in [("practical", 0), ("paper", 300)] {
+        let out = cnrrt(&[
+            "plan",
+            "--map",
+            map,
+            "--start",
+            "3,10",
+            "--goal",
+            "36,10",
+            "--planner",
+            "rrt-star",
+            "--margin",
+            "0",
+            "--iterations",
+            "300",
+            "--profile",
+            profile,
+            "--json",
+        ]);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        assert_eq!(v["success"], false);
+        assert_eq!(v["path"], serde_json::json!([]));
+        assert_eq!(v["iterations"], iterations, "{profile}");
+    }
 
     // The bad problems and parameters: tests/bad_input.rs.
     let out = cnrrt(&[

@@ -106,3 +106,53 @@ impl Regions {
         matches!((self.label(a), self.label(b)), (Some(x), Some(y)) if x == y)
     }
 }
+
+/// The fewest edge-to-edge steps through free cells from cell `from` to cell `to`
+/// (`(row, col)`), `None` when either is occupied or outside the map, or no valid path joins
+/// them (the rule of [`Regions`]).
+///
+/// A breadth-first search that stops when it reaches `to`: linear time and memory at most.
+/// Its count bounds the shortest valid path from above by at most `√2` (a 4-connected walk
+/// is at most `√2` times longer than the segment it follows), so it estimates how far a
+/// query really goes on a map of walls, where the straight start–goal distance does not.
+///
+/// ```
+/// use cnrrt_grid::{OccupancyGrid, grid_steps};
+/// // A wall with a gap at its right end: the walk goes round it.
+/// let g = OccupancyGrid::from_ascii("....\n###.\n....").unwrap();
+/// assert_eq!(grid_steps(&g, (0, 0), (2, 0)), Some(8));
+/// assert_eq!(grid_steps(&g, (0, 0), (1, 0)), None); // occupied
+/// ```
+pub fn grid_steps(grid: &OccupancyGrid, from: (usize, usize), to: (usize, usize)) -> Option<usize> {
+    let (w, h) = (grid.width(), grid.height());
+    let free = |(r, c): (usize, usize)| r < h && c < w && !grid.cells()[r * w + c];
+    if !free(from) || !free(to) {
+        return None;
+    }
+    let cells = grid.cells();
+    let target = to.0 * w + to.1;
+    let mut steps = vec![NONE; w * h];
+    let mut queue = std::collections::VecDeque::new();
+    steps[from.0 * w + from.1] = 0;
+    queue.push_back(from.0 * w + from.1);
+    while let Some(i) = queue.pop_front() {
+        let d = steps[i];
+        if i == target {
+            return Some(d as usize);
+        }
+        let (r, c) = (i / w, i % w);
+        let neighbours = [
+            (c > 0).then(|| i - 1),
+            (c + 1 < w).then(|| i + 1),
+            (r > 0).then(|| i - w),
+            (r + 1 < h).then(|| i + w),
+        ];
+        for j in neighbours.into_iter().flatten() {
+            if !cells[j] && steps[j] == NONE {
+                steps[j] = d + 1;
+                queue.push_back(j);
+            }
+        }
+    }
+    None
+}

@@ -1,7 +1,7 @@
 //! `Regions` against a search that uses the segment rule itself: moves to any cell within
 //! two rows and columns whose straight segment is valid.
 use cnrrt_core::Validity;
-use cnrrt_grid::{OccupancyGrid, Regions};
+use cnrrt_grid::{OccupancyGrid, Regions, grid_steps};
 use proptest::prelude::*;
 
 fn reachable_by_segments(g: &OccupancyGrid, from: (usize, usize)) -> Vec<bool> {
@@ -48,5 +48,74 @@ proptest! {
         }
         let total: usize = (0..regions.count()).map(|l| regions.size(l)).sum();
         prop_assert_eq!(total, free.len());
+    }
+}
+
+/// Fewest 4-connected steps by relaxing every free cell until nothing changes (Bellman–Ford),
+/// an independent reference for the breadth-first `grid_steps`.
+fn steps_by_relaxation(g: &OccupancyGrid, from: (usize, usize)) -> Vec<Option<usize>> {
+    let (w, h) = (g.width(), g.height());
+    let free = |r: usize, c: usize| g.get(r, c) == Some(false);
+    let mut d: Vec<Option<usize>> = vec![None; w * h];
+    d[from.0 * w + from.1] = Some(0);
+    loop {
+        let mut changed = false;
+        for r in 0..h {
+            for c in 0..w {
+                if !free(r, c) {
+                    continue;
+                }
+                let around = [
+                    (r.wrapping_sub(1), c),
+                    (r + 1, c),
+                    (r, c.wrapping_sub(1)),
+                    (r, c + 1),
+                ];
+                let best = around
+                    .iter()
+                    .filter(|&&(rr, cc)| rr < h && cc < w && free(rr, cc))
+                    .filter_map(|&(rr, cc)| d[rr * w + cc])
+                    .min();
+                if let Some(b) = best
+                    && d[r * w + c].is_none_or(|x| b + 1 < x)
+                {
+                    d[r * w + c] = Some(b + 1);
+                    changed = true;
+                }
+            }
+        }
+        if !changed {
+            return d;
+        }
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(200))]
+    #[test]
+    fn grid_steps_equal_relaxation_and_agree_with_regions(
+        (w, h) in (1usize..16, 1usize..16),
+        bits in proptest::collection::vec(proptest::bool::weighted(0.35), 16 * 16),
+        from in (0usize..16, 0usize..16),
+    ) {
+        let g = OccupancyGrid::from_cells(w, h, bits[..w * h].to_vec()).unwrap();
+        let from = (from.0 % h, from.1 % w);
+        let regions = Regions::new(&g);
+        let reference = if g.get(from.0, from.1) == Some(false) {
+            steps_by_relaxation(&g, from)
+        } else {
+            vec![None; w * h]
+        };
+        for r in 0..h {
+            for c in 0..w {
+                let steps = grid_steps(&g, from, (r, c));
+                prop_assert_eq!(steps, reference[r * w + c], "to {:?}", (r, c));
+                prop_assert_eq!(steps.is_some(), regions.connected(from, (r, c)));
+                if let Some(s) = steps {
+                    prop_assert!(s >= from.0.abs_diff(r) + from.1.abs_diff(c));
+                }
+            }
+        }
+        prop_assert_eq!(grid_steps(&g, from, (h, 0)), None);
     }
 }

@@ -81,7 +81,7 @@ fn plan_detached(
 ) -> Result<(cnrrt::Plan, Duration), PlanError> {
     let started = Instant::now();
     let problem = map.problem(query)?;
-    let options = settings.options(Some(&problem));
+    let options = settings.options(Some((&problem, map.planning())));
     let planner = settings.planner;
     let mut plan = if let Some(mask) = &guidance.mask {
         map.plan(planner, query, Guidance::Mask(mask), &options)?

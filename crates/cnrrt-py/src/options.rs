@@ -5,7 +5,7 @@ use crate::convert;
 use crate::errors::{OrRaise, plan_error};
 use crate::model::{self, ModelArg};
 use cnrrt::core::Problem;
-use cnrrt::grid::Mask;
+use cnrrt::grid::{Mask, OccupancyGrid};
 use cnrrt::{
     ConfigOverrides, FramePolicy, PlanOptions, PlannerKind, Profile, RescueRegion, SamplerOptions,
 };
@@ -113,10 +113,10 @@ impl Args<'_, '_> {
 impl Settings {
     /// The plan options for `problem` (`None`: the profile's RRT* settings, for validating
     /// the rest), as `cnrrt plan` builds them from its flags.
-    pub(crate) fn options(&self, problem: Option<&Problem>) -> PlanOptions {
-        let config = problem.map(|problem| {
+    pub(crate) fn options(&self, problem: Option<(&Problem, &OccupancyGrid)>) -> PlanOptions {
+        let config = problem.map(|(problem, grid)| {
             self.overrides
-                .apply(self.profile.config(self.planner, problem))
+                .apply(self.profile.config(self.planner, problem, grid))
         });
         PlanOptions {
             config,

@@ -82,6 +82,7 @@ pub fn apply_setting(settings: &mut PracticalSettings, assignment: &str) -> Resu
             }
         }
         "iterations_per_reference" => settings.iterations_per_reference = num()?,
+        "route_weight" => settings.route_weight = num()?,
         "plateau_window" => settings.plateau_window = num()? as usize,
         "plateau_relative" => settings.plateau_relative = num()?,
         "uniform_share" => settings.uniform_share = num()?,
@@ -150,6 +151,13 @@ fn switches(s: &PracticalSettings) -> Vec<(&'static str, PracticalSettings)> {
             },
         ),
         (
+            "budget by distance alone",
+            PracticalSettings {
+                route_weight: 0.0,
+                ..*s
+            },
+        ),
+        (
             "fixed r_near",
             PracticalSettings {
                 shrink_factor: None,
@@ -168,6 +176,7 @@ pub fn ablations(base: &PracticalSettings) -> Vec<(String, PracticalSettings)> {
         radius_per_step: 7.0 / 5.0, // the paper's r_near = 7
         shrink_factor: None,
         iterations_per_reference: 1000.0,
+        route_weight: 0.0,
         plateau_window: 100,
         plateau_relative: 0.01,
         ..*base
@@ -185,13 +194,14 @@ pub fn ablations(base: &PracticalSettings) -> Vec<(String, PracticalSettings)> {
 
 fn settings_text(s: &PracticalSettings) -> String {
     format!(
-        "step = max(5, {} × map diagonal), r_near = {} × step{}, iterations = ⌈{} × max(1, max(distance, diagonal/2) / {:.1})⌉, early stop when the cost improves by less than {} × distance over {} iterations, uniform share {}, corner jitter {} cells, reachable extension {}, shortcut {}, tightening {}, path-region rescue after {}",
+        "step = max(5, {} × map diagonal), r_near = {} × step{}, iterations = ⌈{} × max(1, max(distance, {} × free-cell steps, diagonal/2) / {:.1})⌉, early stop when the cost improves by less than {} × distance over {} iterations, uniform share {}, corner jitter {} cells, reachable extension {}, shortcut {}, tightening {}, path-region rescue after {}",
         s.step_per_diagonal,
         s.radius_per_step,
         s.shrink_factor.map_or(String::new(), |f| format!(
             " shrinking as γ·√(ln n / n) with γ = {f} × 2·√1.5·√(area/π)"
         )),
         s.iterations_per_reference,
+        s.route_weight,
         cnrrt::REFERENCE_DIAGONAL,
         s.plateau_relative,
         s.plateau_window,
