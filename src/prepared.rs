@@ -3,9 +3,8 @@
 use crate::PlanError;
 use crate::core::{Point, Problem, ProblemError, Validity};
 use crate::corners::Cell;
-use crate::grid::{OccupancyGrid, Regions};
+use crate::grid::OccupancyGrid;
 use crate::lta::PreparedLta;
-use std::sync::OnceLock;
 use std::time::{Duration, Instant};
 
 /// A start and a goal in the coordinates of docs/conventions.md (`x` along the columns, `y`
@@ -57,8 +56,6 @@ pub struct PreparedMap {
     margin: f64,
     lta: PreparedLta,
     prepare_time: Duration,
-    /// The planning grid's free regions, filled by the first query that asks.
-    regions: OnceLock<Regions>,
 }
 
 const _: () = {
@@ -113,7 +110,6 @@ impl PreparedMap {
             margin,
             lta,
             prepare_time: started.elapsed(),
-            regions: OnceLock::new(),
         })
     }
 
@@ -137,26 +133,23 @@ impl PreparedMap {
         self.lta.corners()
     }
 
-    /// The free regions of [`PreparedMap::planning`]: two valid points are joined by a valid
-    /// path exactly when their cells share a region. Computed once, on first use (linear in
-    /// the cells).
+    /// Whether a valid path can join `problem`'s start and goal on the planning grid: both
+    /// points valid and their cells joined through free cells
+    /// ([`crate::grid::grid_steps`]; exact under the validity rule, see
+    /// [`crate::grid::Regions`]). Tens of microseconds on a 224² map when they are joined;
+    /// when they are not, one pass over the start's free region.
     ///
     /// ```
-    /// use cnrrt::{PreparedMap, grid::OccupancyGrid};
+    /// use cnrrt::{PreparedMap, Query, grid::OccupancyGrid};
     /// let map = PreparedMap::new(OccupancyGrid::from_ascii("..#..\n..#..").unwrap(), 0.0).unwrap();
-    /// assert_eq!(map.regions().count(), 2);
-    /// assert!(!map.regions().connected((0, 0), (0, 4)));
+    /// let across = map.problem(&Query::from_xy([0.0, 0.0], [4.0, 1.0])).unwrap();
+    /// let beside = map.problem(&Query::from_xy([0.0, 0.0], [1.0, 1.0])).unwrap();
+    /// assert!(!map.reaches(&across) && map.reaches(&beside));
     /// ```
-    pub fn regions(&self) -> &Regions {
-        self.regions.get_or_init(|| Regions::new(self.planning()))
-    }
-
-    /// Whether a valid path can join `problem`'s start and goal on the planning grid (both
-    /// points valid and their cells in one region).
     pub fn reaches(&self, problem: &Problem) -> bool {
         let grid = self.planning();
         match (grid.cell_of(&problem.start), grid.cell_of(&problem.goal)) {
-            (Some(a), Some(b)) => self.regions().connected(a, b),
+            (Some(a), Some(b)) => crate::grid::grid_steps(grid, a, b).is_some(),
             _ => false,
         }
     }

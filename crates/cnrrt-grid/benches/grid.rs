@@ -1,6 +1,6 @@
-//! Hot paths of cnrrt-grid: inflation and segment validity on a 224×224 map.
+//! Hot paths of cnrrt-grid: inflation, segment validity and reachability on a 224×224 map.
 use cnrrt_core::{Point, Validity};
-use cnrrt_grid::OccupancyGrid;
+use cnrrt_grid::{OccupancyGrid, grid_steps};
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
 
@@ -53,6 +53,13 @@ fn benches(c: &mut Criterion) {
     let (a, z) = (Point::new(10.2, 100.7), Point::new(14.9, 102.3));
     c.bench_function("segment_5_cells", |b| {
         b.iter(|| black_box(&planning).is_valid_segment(black_box(&a), black_box(&z)))
+    });
+    // The practical profile's per-query walk, corner to corner across the cluttered map (its
+    // budget and its unreachable-goal answer).
+    let (from, to) = ((1, 1), (222, 222));
+    assert!(grid_steps(&planning, from, to).is_some());
+    c.bench_function("grid_steps_224_corner_to_corner", |b| {
+        b.iter(|| grid_steps(black_box(&planning), black_box(from), black_box(to)))
     });
 }
 

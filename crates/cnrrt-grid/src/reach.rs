@@ -111,10 +111,16 @@ impl Regions {
 /// (`(row, col)`), `None` when either is occupied or outside the map, or no valid path joins
 /// them (the rule of [`Regions`]).
 ///
-/// A breadth-first search that stops when it reaches `to`: linear time and memory at most.
-/// Its count bounds the shortest valid path from above by at most `√2` (a 4-connected walk
-/// is at most `√2` times longer than the segment it follows), so it estimates how far a
-/// query really goes on a map of walls, where the straight start–goal distance does not.
+/// An A* search with the Manhattan distance as its heuristic, which is exact for 4-connected
+/// unit steps and consistent, so the first time `to` is reached its count is the fewest. A
+/// step toward `to` keeps the estimate and a step away adds 2, so two stacks serve as the
+/// priority queue. On open ground it walks almost straight there; through a maze, or when
+/// `to` cannot be reached, it visits at most every free cell once (linear time and memory).
+///
+/// The count bounds the shortest valid path's length from above by at most `√2` (a
+/// 4-connected walk is at most `√2` times longer than the segment it follows), so it
+/// estimates how far a query really goes on a map of walls, where the straight start–goal
+/// distance does not.
 ///
 /// ```
 /// use cnrrt_grid::{OccupancyGrid, grid_steps};
@@ -125,34 +131,51 @@ impl Regions {
 /// ```
 pub fn grid_steps(grid: &OccupancyGrid, from: (usize, usize), to: (usize, usize)) -> Option<usize> {
     let (w, h) = (grid.width(), grid.height());
-    let free = |(r, c): (usize, usize)| r < h && c < w && !grid.cells()[r * w + c];
+    let cells = grid.cells();
+    let free = |(r, c): (usize, usize)| r < h && c < w && !cells[r * w + c];
     if !free(from) || !free(to) {
         return None;
     }
-    let cells = grid.cells();
     let target = to.0 * w + to.1;
+    let estimate = |i: usize| ((i / w).abs_diff(to.0) + (i % w).abs_diff(to.1)) as u32;
+    // `steps[i]`: the fewest steps to cell i found so far. `now` holds cells whose
+    // steps + estimate equals the current bound, `later` those at the bound + 2 (a step away
+    // from `to`); within one bound the newest cell goes first, which follows a free line.
     let mut steps = vec![NONE; w * h];
-    let mut queue = std::collections::VecDeque::new();
-    steps[from.0 * w + from.1] = 0;
-    queue.push_back(from.0 * w + from.1);
-    while let Some(i) = queue.pop_front() {
-        let d = steps[i];
-        if i == target {
-            return Some(d as usize);
-        }
-        let (r, c) = (i / w, i % w);
-        let neighbours = [
-            (c > 0).then(|| i - 1),
-            (c + 1 < w).then(|| i + 1),
-            (r > 0).then(|| i - w),
-            (r + 1 < h).then(|| i + w),
-        ];
-        for j in neighbours.into_iter().flatten() {
-            if !cells[j] && steps[j] == NONE {
-                steps[j] = d + 1;
-                queue.push_back(j);
+    let (mut now, mut later) = (Vec::new(), Vec::new());
+    let start = from.0 * w + from.1;
+    steps[start] = 0;
+    now.push(start as u32);
+    loop {
+        while let Some(i) = now.pop() {
+            let i = i as usize;
+            if i == target {
+                return Some(steps[i] as usize);
+            }
+            let d = steps[i] + 1;
+            let e = estimate(i);
+            let (r, c) = (i / w, i % w);
+            let neighbours = [
+                (c > 0).then(|| i - 1),
+                (c + 1 < w).then(|| i + 1),
+                (r > 0).then(|| i - w),
+                (r + 1 < h).then(|| i + w),
+            ];
+            for j in neighbours.into_iter().flatten() {
+                if !cells[j] && d < steps[j] {
+                    steps[j] = d;
+                    // The estimate falls by one toward `to` and rises by one away from it.
+                    if estimate(j) < e {
+                        now.push(j as u32);
+                    } else {
+                        later.push(j as u32);
+                    }
+                }
             }
         }
+        if later.is_empty() {
+            return None;
+        }
+        std::mem::swap(&mut now, &mut later);
     }
-    None
 }

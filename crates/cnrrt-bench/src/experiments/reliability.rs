@@ -158,6 +158,14 @@ fn switches(s: &PracticalSettings) -> Vec<(&'static str, PracticalSettings)> {
             },
         ),
         (
+            "the earlier budget (8000 by distance)",
+            PracticalSettings {
+                route_weight: 0.0,
+                iterations_per_reference: 8000.0,
+                ..*s
+            },
+        ),
+        (
             "fixed r_near",
             PracticalSettings {
                 shrink_factor: None,
