@@ -141,8 +141,8 @@ class Map:
         ``model`` and ``frame``; LTA* does not use the seed or RRT*'s settings (they are still
         checked).
 
-        An unreachable goal is a result with ``success`` false. A bad query, option, name or
-        mask size raises ``PlanError``; an unreadable mask ``MapError``; a missing or broken
+        An unreachable goal is a result with ``success`` false (under the practical profile at
+        once, without sampling or inference). A bad query, option, name or mask size raises ``PlanError``; an unreadable mask ``MapError``; a missing or broken
         model ``ModelError``. The GIL is released while planning.
         """
     def plan_many(
@@ -270,7 +270,8 @@ class PlanResult:
     @property
     def stop_reason(self) -> str:
         """Why the planner stopped: ``"max-iterations"``, ``"cost-plateau"``,
-        ``"search-complete"`` (LTA*), ``"time-limit"``, ``"first-solution"``, ``"callback"``."""
+        ``"search-complete"`` (LTA*, and the practical profile's answer to an unreachable
+        goal, with 0 iterations), ``"time-limit"``, ``"first-solution"``, ``"callback"``."""
     @property
     def grid_fallback(self) -> bool:
         """LTA*: the corners did not join start and goal and the path follows the grid."""

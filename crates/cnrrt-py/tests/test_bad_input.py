@@ -159,8 +159,13 @@ def test_start_equal_to_goal_and_an_unreachable_goal_for_every_planner(split, sh
                 cut = split.plan((3, 10), (36, 10), planner, 1, profile=profile, iterations=300, **guidance)
                 assert not cut.success, f"{planner}/{profile}: a path through the wall"
                 assert cut.path.shape == (0, 2) and math.isinf(cut.length) and math.isinf(cut.smoothness)
-                if planner != "lta-star":
-                    assert cut.iterations <= 300, f"{planner}/{profile}: {cut.iterations} iterations"
+                if planner == "lta-star":
+                    continue
+                # The practical profile answers from the free-cell search at once; the paper
+                # profile spends its budget, as the paper's planner would.
+                expected = 0 if profile == "practical" else 300
+                assert cut.iterations == expected, f"{planner}/{profile}: {cut.iterations} iterations"
+                assert (cut.stop_reason == "search-complete") == (profile == "practical"), cut.stop_reason
     labels = split.lta_star((3, 10), (36, 10))
     assert not labels.success and not labels.waypoint_mask.any()
 
