@@ -22,7 +22,7 @@ train second-on-scales --resume target/candidates/second-model.pt --epochs 12
 # The first model's frame policies are the ones measured: the shipped network first.
 models=target/candidates/scales-corner-1/guidance.onnx
 for name in scales-corner-1-r95 scales-corner-1-r85 scales-corner-1-r80 second-on-scales; do models="$models,target/candidates/$name/guidance.onnx"; done
-target/release/cnrrt-bench guidance --models "$models" --seeds 5 --collection tune --frames squash,native:512,native:1024 --processes 2
+target/release/cnrrt-bench guidance --models "$models" --seeds 5 --collection tune --frames squash,native:512,native:1024,auto --processes 2
 $py - <<'PY'
 import json
 print("| run | val. recall | test recall | logit offset |")

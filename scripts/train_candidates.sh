@@ -31,4 +31,4 @@ cp target/candidates/v3-recall-0.95/guidance.onnx target/models/v3-recall-0.95.o
 git show 3ef520f:fixtures/models/guidance.onnx > target/models/first-model.onnx
 git show 64cf11b:fixtures/models/guidance.onnx > target/models/second-model.onnx
 target/release/cnrrt-bench guidance --models fixtures/models/guidance.onnx,target/models/v3-recall-0.95.onnx,target/models/second-model.onnx,target/models/v2-2-epochs.onnx,target/models/unet-8-s4-2-epochs.onnx,target/models/first-model.onnx \
-    --seeds 5 --collection eval --frames squash,native:512,native:1024 --processes 7
+    --seeds 5 --collection eval --frames squash,native:512,native:1024,auto --processes 7

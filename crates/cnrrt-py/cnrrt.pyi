@@ -137,7 +137,7 @@ class Map:
         bool/integer array, non-zero inside, or a PNG/PGM whose light pixels are inside),
         used as given; without it a learned planner runs ``model`` (a ``Model``, a path, or
         ``None`` for the shipped model, found as the command finds it) with ``frame``
-        (``"squash"``, ``"native"``, ``"native:N"``). The other planners ignore ``mask``,
+        (``"squash"``, ``"native"``, ``"native:N"``, ``"auto"``). The other planners ignore ``mask``,
         ``model`` and ``frame``; LTA* does not use the seed or RRT*'s settings (they are still
         checked).
 
@@ -192,8 +192,9 @@ class Model:
     set, else ``fixtures/models/guidance.onnx`` under the current directory, next to the
     Python executable and up to four folders above it, or in the checkout the package was
     built from. ``Model(path)`` loads that file. ``frame`` says how a map larger than 224
-    cells a side is shown to the model: ``"squash"`` (the default), ``"native"`` or
-    ``"native:N"``.
+    cells a side is shown to the model: ``"squash"`` (the default), ``"native"``,
+    ``"native:N"``, or ``"auto"`` (squash up to 512 a side, native up to 1024 above;
+    ``"auto:S"`` squashes up to S).
 
     A file is loaded once per process; later ``Model`` objects and ``plan`` calls on the same
     file share it. Raises ``ModelError`` when no model is found or it cannot be loaded.
@@ -209,7 +210,8 @@ class Model:
         process)."""
     @property
     def frame(self) -> str:
-        """How maps larger than 224 cells a side are framed: ``"squash"`` or ``"native:N"``."""
+        """How maps larger than 224 cells a side are framed: ``"squash"``, ``"native:N"`` or
+        ``"auto:S"`` / ``"auto:S:N"``."""
     def __repr__(self) -> str: ...
 
 class PlanResult:

@@ -32,7 +32,8 @@ pub struct PlanArgs {
     #[arg(long)]
     pub model: Option<PathBuf>,
     /// How the model sees a map larger than 224 cells a side: squash (default: downscaled
-    /// to 224), native (the map's own resolution, up to 1024 a side) or native:N (up to N).
+    /// to 224), native (the map's own resolution, up to 1024 a side), native:N (up to N), or
+    /// auto (squash up to 512 a side, native above; auto:S squashes up to S).
     #[arg(long)]
     pub frame: Option<String>,
     /// practical (default: budgets that follow the map, the completeness share, path

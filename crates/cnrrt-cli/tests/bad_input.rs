@@ -331,7 +331,7 @@ fn bad_parameters_are_one_line_naming_the_parameter() {
         ),
         (
             &["--frame", "tiles"],
-            &["tiles", "expected squash, native or native:N"],
+            &["tiles", "expected squash, native, native:N, auto"],
         ),
         (&["--frame", "native:100"], &["native:100", "N >= 224"]),
     ];

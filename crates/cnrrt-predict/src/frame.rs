@@ -32,6 +32,16 @@ pub enum FramePolicy {
         /// The largest frame side (rounded down to [`FRAME_STEP`], at least 224).
         max_side: usize,
     },
+    /// By the map's size: [`FramePolicy::Squash`] for a map no larger than `squash_up_to`
+    /// on its longest side, [`FramePolicy::Native`] up to `max_side` above it. Squashing
+    /// keeps the whole map in the network's view at a fixed cost; on a large map it closes
+    /// the passages the native frame keeps (docs/decisions.md, "Maps of any size").
+    BySize {
+        /// The longest side still squashed.
+        squash_up_to: usize,
+        /// The native frame's largest side.
+        max_side: usize,
+    },
 }
 
 impl Default for FramePolicy {
@@ -46,6 +56,32 @@ impl Default for FramePolicy {
 impl FramePolicy {
     /// [`FramePolicy::Native`] up to 1024 a side (what `native` parses to).
     pub const NATIVE: FramePolicy = FramePolicy::Native { max_side: 1024 };
+
+    /// [`FramePolicy::BySize`], squashing up to 512 a side and native up to 1024 above (what
+    /// `auto` parses to).
+    pub const AUTO: FramePolicy = FramePolicy::BySize {
+        squash_up_to: 512,
+        max_side: 1024,
+    };
+
+    /// The plain policy this one applies to a map whose longest side is `longest`.
+    ///
+    /// ```
+    /// use cnrrt_predict::FramePolicy;
+    /// assert_eq!(FramePolicy::AUTO.for_side(512), FramePolicy::Squash);
+    /// assert_eq!(FramePolicy::AUTO.for_side(896), FramePolicy::NATIVE);
+    /// assert_eq!(FramePolicy::Squash.for_side(896), FramePolicy::Squash);
+    /// ```
+    pub fn for_side(self, longest: usize) -> FramePolicy {
+        match self {
+            FramePolicy::BySize {
+                squash_up_to,
+                max_side,
+            } if longest > squash_up_to => FramePolicy::Native { max_side },
+            FramePolicy::BySize { .. } => FramePolicy::Squash,
+            plain => plain,
+        }
+    }
 }
 
 impl std::fmt::Display for FramePolicy {
@@ -53,22 +89,58 @@ impl std::fmt::Display for FramePolicy {
         match self {
             FramePolicy::Squash => f.write_str("squash"),
             FramePolicy::Native { max_side } => write!(f, "native:{max_side}"),
+            FramePolicy::BySize {
+                squash_up_to,
+                max_side: 1024,
+            } => write!(f, "auto:{squash_up_to}"),
+            FramePolicy::BySize {
+                squash_up_to,
+                max_side,
+            } => write!(f, "auto:{squash_up_to}:{max_side}"),
         }
     }
 }
 
 impl std::str::FromStr for FramePolicy {
     type Err = String;
-    /// `squash`, `native` (up to 1024) or `native:N`.
+    /// `squash`, `native` (up to 1024), `native:N`, `auto` (squash up to 512, native up to
+    /// 1024 above), `auto:S` (squash up to S) or `auto:S:N`.
+    ///
+    /// ```
+    /// use cnrrt_predict::FramePolicy;
+    /// for text in ["squash", "native:512", "auto:512", "auto:300:768"] {
+    ///     assert_eq!(text.parse::<FramePolicy>().unwrap().to_string(), text);
+    /// }
+    /// assert_eq!("auto".parse::<FramePolicy>(), Ok(FramePolicy::AUTO));
+    /// assert!("auto:100".parse::<FramePolicy>().is_err());
+    /// ```
     fn from_str(s: &str) -> Result<Self, String> {
         let bad = || {
-            format!("unknown frame policy {s:?}; expected squash, native or native:N (N >= 224)")
+            format!(
+                "unknown frame policy {s:?}; expected squash, native, native:N, auto, auto:S or \
+                 auto:S:N (S and N >= 224)"
+            )
         };
-        match s.split_once(':') {
-            None if s == "squash" => Ok(FramePolicy::Squash),
-            None if s == "native" => Ok(FramePolicy::NATIVE),
-            Some(("native", n)) => match n.parse::<usize>() {
-                Ok(max_side) if max_side >= MODEL_SIDE => Ok(FramePolicy::Native { max_side }),
+        let side = |n: &str| n.parse::<usize>().ok().filter(|&n| n >= MODEL_SIDE);
+        let parts: Vec<&str> = s.split(':').collect();
+        match parts.as_slice() {
+            ["squash"] => Ok(FramePolicy::Squash),
+            ["native"] => Ok(FramePolicy::NATIVE),
+            ["native", n] => side(n)
+                .map(|max_side| FramePolicy::Native { max_side })
+                .ok_or_else(bad),
+            ["auto"] => Ok(FramePolicy::AUTO),
+            ["auto", up_to] => side(up_to)
+                .map(|squash_up_to| FramePolicy::BySize {
+                    squash_up_to,
+                    max_side: 1024,
+                })
+                .ok_or_else(bad),
+            ["auto", up_to, n] => match (side(up_to), side(n)) {
+                (Some(squash_up_to), Some(max_side)) => Ok(FramePolicy::BySize {
+                    squash_up_to,
+                    max_side,
+                }),
                 _ => Err(bad()),
             },
             _ => Err(bad()),
@@ -118,8 +190,9 @@ impl ModelFrame {
     /// The frame `policy` gives a `width × height` map.
     pub fn with_policy(width: usize, height: usize, policy: FramePolicy) -> Self {
         let longest = width.max(height) as f64;
-        match policy {
-            FramePolicy::Squash => Self {
+        match policy.for_side(width.max(height)) {
+            // `for_side` never returns `BySize`.
+            FramePolicy::Squash | FramePolicy::BySize { .. } => Self {
                 width,
                 height,
                 scale: (longest / MODEL_SIDE as f64).max(1.0),

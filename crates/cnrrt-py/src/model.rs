@@ -29,7 +29,8 @@ fn load(explicit: Option<&Path>) -> Result<Predictor, cnrrt::PlanError> {
     Ok(predictor)
 }
 
-/// A frame policy by name (`squash`, `native`, `native:N`) as a `PlanError` when unknown.
+/// A frame policy by name (`squash`, `native`, `native:N`, `auto`, `auto:S`, `auto:S:N`) as a
+/// `PlanError` when unknown.
 pub(crate) fn frame_policy(name: &str) -> PyResult<FramePolicy> {
     name.parse::<FramePolicy>()
         .map_err(crate::errors::plan_error)
@@ -41,8 +42,9 @@ pub(crate) fn frame_policy(name: &str) -> PyResult<FramePolicy> {
 /// set, else ``fixtures/models/guidance.onnx`` under the current directory, or in the checkout
 /// the package was built from (``pip install ./crates/cnrrt-py`` builds in place, so the
 /// repository's shipped model is found from any directory). ``Model(path)`` loads that file. ``frame`` says how a map larger than 224
-/// cells a side is shown to the model: ``"squash"`` (the default), ``"native"`` or
-/// ``"native:N"``.
+/// cells a side is shown to the model: ``"squash"`` (the default), ``"native"``,
+/// ``"native:N"``, or ``"auto"`` (squash up to 512 a side, native up to 1024 above;
+/// ``"auto:S"`` squashes up to S).
 ///
 /// A file is loaded once per process; later ``Model`` objects and ``plan`` calls on the same
 /// file share it. Raises ``ModelError`` when no model is found or it cannot be loaded.
@@ -78,7 +80,8 @@ impl Model {
         self.predictor.load_time().as_secs_f64()
     }
 
-    /// How maps larger than 224 cells a side are framed: ``"squash"`` or ``"native:N"``.
+    /// How maps larger than 224 cells a side are framed: ``"squash"``, ``"native:N"`` or
+    /// ``"auto:S"`` / ``"auto:S:N"``.
     #[getter]
     fn frame(&self) -> String {
         self.predictor.frame_policy().to_string()

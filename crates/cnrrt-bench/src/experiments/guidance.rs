@@ -34,11 +34,12 @@ pub struct GuidanceArgs {
     /// their own, 20 maps per set: for choosing a model or its operating point).
     #[arg(long, default_value = "eval")]
     pub collection: Collection,
-    /// Frame policies for maps larger than 224 (comma-separated: squash, native, native:N).
+    /// Frame policies for maps larger than 224 (comma-separated: squash, native, native:N,
+    /// auto, auto:S).
     #[arg(
         long,
         value_delimiter = ',',
-        default_value = "squash,native:512,native:1024"
+        default_value = "squash,native:512,native:1024,auto"
     )]
     pub frames: Vec<FramePolicy>,
     /// Fresh processes per model for the first-inference figure.
