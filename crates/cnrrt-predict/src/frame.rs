@@ -45,9 +45,9 @@ pub enum FramePolicy {
 }
 
 impl Default for FramePolicy {
-    /// [`FramePolicy::Squash`]: on the tuning collection it covered more LTA* waypoints than
-    /// running at native resolution, at a fixed cost (docs/decisions.md, "The second guidance
-    /// model").
+    /// [`FramePolicy::Squash`]: one inference of fixed cost. [`FramePolicy::AUTO`] covers
+    /// more of the optimal path's waypoints on maps above 512 a side, at 5–6.5 × the
+    /// inference and with the same planner success (docs/decisions.md, "Maps of any size").
     fn default() -> Self {
         FramePolicy::Squash
     }
