@@ -232,6 +232,12 @@ impl Profile {
     ) -> RrtStarConfig {
         match self {
             Profile::Paper => kind.paper_config(),
+            // LTA* plans without RRT*: its settings are only checked, so skip the walk.
+            Profile::Practical if kind == PlannerKind::LtaStar => PracticalSettings {
+                route_weight: 0.0,
+                ..PracticalSettings::default()
+            }
+            .config(problem, grid),
             Profile::Practical => PracticalSettings::default().config(problem, grid),
         }
     }
