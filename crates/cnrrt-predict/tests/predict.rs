@@ -105,6 +105,13 @@ fn rust_matches_python_on_a_frame_of_another_size() {
     assert!(worst <= 1e-4, "max |rust - python| = {worst}");
 }
 
+/// Whether two predictions hold the same probabilities (their timings always differ).
+fn same_probabilities(a: &Prediction, b: &Prediction) -> bool {
+    [MaskKind::Waypoint, MaskKind::Path]
+        .into_iter()
+        .all(|kind| a.probabilities(kind) == b.probabilities(kind))
+}
+
 #[test]
 fn a_native_frame_is_the_map_padded_to_the_frame_step() {
     // 300 x 260 under the native policy runs on a 320 x 288 frame: the same as predicting the
@@ -121,7 +128,42 @@ fn a_native_frame_is_the_map_padded_to_the_frame_step() {
     let b = native.predict(&padded, &s, &g).unwrap();
     assert_top_left_equal(&a, &b);
     let squashed = shipped().clone().with_frame_policy(FramePolicy::Squash);
-    assert_ne!(squashed.predict(&map, &s, &g).unwrap(), a);
+    assert!(!same_probabilities(
+        &squashed.predict(&map, &s, &g).unwrap(),
+        &a
+    ));
+}
+
+#[test]
+fn the_size_rule_squashes_small_maps_and_runs_large_ones_natively() {
+    // `auto:300`: a 300-cell map is squashed, a 320-cell one runs at native resolution;
+    // each prediction equals the plain policy's, and the two plain policies differ.
+    let rule = FramePolicy::BySize {
+        squash_up_to: 300,
+        max_side: 1024,
+    };
+    let (s, g) = (Point::new(20.0, 130.0), Point::new(280.0, 130.0));
+    for (side, plain) in [
+        (300, FramePolicy::Squash),
+        (320, FramePolicy::Native { max_side: 1024 }),
+    ] {
+        let map = OccupancyGrid::from_fn(side, 260, |r, c| {
+            (40..220).contains(&r) && (140..146).contains(&c)
+        })
+        .unwrap();
+        let by_rule = shipped().clone().with_frame_policy(rule);
+        let by_plain = shipped().clone().with_frame_policy(plain);
+        let other = match plain {
+            FramePolicy::Squash => FramePolicy::NATIVE,
+            _ => FramePolicy::Squash,
+        };
+        let a = by_rule.predict(&map, &s, &g).unwrap();
+        let plain_prediction = by_plain.predict(&map, &s, &g).unwrap();
+        assert!(same_probabilities(&a, &plain_prediction), "{side}");
+        let b = shipped().clone().with_frame_policy(other);
+        let other_prediction = b.predict(&map, &s, &g).unwrap();
+        assert!(!same_probabilities(&a, &other_prediction), "{side}");
+    }
 }
 
 #[test]
