@@ -334,6 +334,7 @@ fn bad_parameters_are_one_line_naming_the_parameter() {
             &["tiles", "expected squash, native, native:N, auto"],
         ),
         (&["--frame", "native:100"], &["native:100", "N >= 224"]),
+        (&["--frame", "auto:100"], &["auto:100", "S and N >= 224"]),
     ];
     for (extra, needles) in cases {
         for planner in ["rrt-star", "convex-neural-rrt-star", "lta-star"] {
