@@ -11,7 +11,7 @@ use crate::dilate_mask;
 use crate::grid::{Mask, OccupancyGrid};
 #[cfg(feature = "neural")]
 use crate::{NeuralConnect, Noise, Prediction, Predictor};
-use crate::{PlanError, PlannerKind, Profile, Region, RescueRegion};
+use crate::{PlanError, PlannerKind, PracticalSettings, Profile, Region, RescueRegion};
 use crate::{PreparedMap, Query};
 use std::time::{Duration, Instant};
 
@@ -260,11 +260,22 @@ impl PreparedMap {
             plan.solution.elapsed = started.elapsed();
             return Ok(plan);
         }
-        let config = options.config_for(planner, &plan.problem, self.planning());
+        // The practical profile searches the free-cell walk once: it proves an unreachable
+        // goal has no path (answered now rather than after the whole budget; the paper
+        // profile runs its budget, as the paper does) and sets the profile's own budget.
+        let walk = (options.profile == Profile::Practical)
+            .then(|| crate::profile::walk_steps(self.planning(), &plan.problem));
+        let config = match (&options.config, walk) {
+            (None, Some(steps)) => {
+                let settings = PracticalSettings::default();
+                let mut c = settings.config_with_walk(&plan.problem, steps.unwrap_or(0));
+                c.record_tree |= options.record_tree;
+                c
+            }
+            _ => options.config_for(planner, &plan.problem, self.planning()),
+        };
         let rrt = RrtStar::new(config.clone())?;
-        if options.profile == Profile::Practical && !self.reaches(&plan.problem) {
-            // The flood fill proves there is no path: say so now rather than after the
-            // whole budget (the paper profile runs its budget, as the paper does).
+        if walk == Some(None) {
             plan.solution = Solution::no_path(0, started.elapsed())
                 .with_stop_reason(StopReason::SearchComplete);
             plan.config = Some(config);

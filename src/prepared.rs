@@ -147,11 +147,7 @@ impl PreparedMap {
     /// assert!(!map.reaches(&across) && map.reaches(&beside));
     /// ```
     pub fn reaches(&self, problem: &Problem) -> bool {
-        let grid = self.planning();
-        match (grid.cell_of(&problem.start), grid.cell_of(&problem.goal)) {
-            (Some(a), Some(b)) => crate::grid::grid_steps(grid, a, b).is_some(),
-            _ => false,
-        }
+        crate::profile::walk_steps(self.planning(), problem).is_some()
     }
 
     /// LTA*'s per-map structures ([`PreparedLta::search`] answers a [`Problem`] directly).

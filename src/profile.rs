@@ -164,18 +164,21 @@ impl PracticalSettings {
     /// assert!(budget(zigzag) > 5 * budget(open));
     /// ```
     pub fn config(&self, problem: &Problem, grid: &OccupancyGrid) -> RrtStarConfig {
+        let walk = if self.route_weight > 0.0 {
+            walk_steps(grid, problem).unwrap_or(0)
+        } else {
+            0
+        };
+        self.config_with_walk(problem, walk)
+    }
+
+    /// [`PracticalSettings::config`] with the free-cell walk already known (so a plan that
+    /// has searched it for its unreachable-goal answer does not search it again).
+    pub(crate) fn config_with_walk(&self, problem: &Problem, walk: usize) -> RrtStarConfig {
         let b = &problem.bounds;
         let diagonal = (b.max.x - b.min.x).hypot(b.max.y - b.min.y);
         let distance = (problem.goal - problem.start).norm();
         let step = (self.step_per_diagonal * diagonal).max(5.0);
-        let walk = if self.route_weight > 0.0 {
-            match (grid.cell_of(&problem.start), grid.cell_of(&problem.goal)) {
-                (Some(a), Some(b)) => crate::grid::grid_steps(grid, a, b).unwrap_or(0),
-                _ => 0,
-            }
-        } else {
-            0
-        };
         let reach = distance.max(self.route_weight * walk as f64);
         let scale = (reach.max(diagonal * 0.5) / REFERENCE_DIAGONAL).max(1.0);
         RrtStarConfig {
@@ -208,6 +211,13 @@ impl PracticalSettings {
             ..SamplerOptions::default()
         }
     }
+}
+
+/// The fewest free-cell steps from the start's cell to the goal's on `grid`
+/// ([`crate::grid::grid_steps`]); `None` when no valid path joins them.
+pub(crate) fn walk_steps(grid: &OccupancyGrid, problem: &Problem) -> Option<usize> {
+    let cell = |p| grid.cell_of(p);
+    crate::grid::grid_steps(grid, cell(&problem.start)?, cell(&problem.goal)?)
 }
 
 impl Profile {

@@ -268,6 +268,35 @@ fn practical_budgets_follow_the_walk_through_a_maze() {
     assert!(walk >= straight && walk <= straight * std::f64::consts::SQRT_2 + 1.0);
 }
 
+/// A plan with the default options searches the walk once for both its unreachable-goal
+/// answer and its budget: its settings must be the profile's own, on open and walled maps.
+#[test]
+fn a_default_plan_runs_the_profiles_own_settings() {
+    // The wall's detour is three times the distance, which is itself past the reference, so
+    // a budget by distance alone would differ.
+    let walled = OccupancyGrid::from_fn(400, 300, |r, c| c == 200 && r > 5).unwrap();
+    let open = OccupancyGrid::new(400, 300).unwrap();
+    for raw in [walled, open] {
+        let q = query_of(raw, 1.0, Point::new(5.0, 290.0), Point::new(395.0, 290.0));
+        let by_distance = by_distance_config(&PracticalSettings::default(), &q);
+        for kind in [PlannerKind::RrtStar, PlannerKind::NeuralRrtStar] {
+            let options = cnrrt::PlanOptions::practical(3);
+            let query = cnrrt::Query::new(q.problem.start, q.problem.goal);
+            let mask = Mask::from_fn(400, 300, |r, _| r < 8).unwrap();
+            let plan = q
+                .map
+                .plan(kind, &query, cnrrt::Guidance::Mask(&mask), &options)
+                .unwrap();
+            let expected = Profile::Practical.config(kind, &q.problem, q.planning());
+            assert_eq!(plan.config.as_ref(), Some(&expected), "{kind}");
+            if q.planning().cells()[200 + 100 * 400] {
+                assert!(expected.max_iterations > 2 * by_distance.max_iterations);
+            }
+            assert!(plan.solution.is_success(), "{kind}");
+        }
+    }
+}
+
 fn by_distance_config(settings: &PracticalSettings, q: &Case) -> cnrrt::core::RrtStarConfig {
     PracticalSettings {
         route_weight: 0.0,

@@ -11,6 +11,17 @@ fn assert_one_line_error(out: &Output, needle: &str) {
     assert_fails(out, &[needle]);
 }
 
+/// The JSON a successful run printed; a failed run fails the test with its stderr.
+#[track_caller]
+fn success_json(out: &Output) -> serde_json::Value {
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).expect("JSON on stdout")
+}
+
 /// A JSON `[[x, y], ...]` array as points.
 fn json_path(v: &serde_json::Value) -> Vec<cnrrt_core::Point> {
     v.as_array()
@@ -43,12 +54,7 @@ fn info_reports_size_and_fractions() {
         "1",
         "--json",
     ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let v = success_json(&out);
     assert_eq!(v["width"], 10);
     assert_eq!(v["height"], 6);
     let occ = v["occupied_fraction"].as_f64().unwrap();
@@ -129,12 +135,7 @@ fn corners_json_lists_the_rule_s_cells_in_spec_coordinates() {
         "0",
         "--json",
     ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let v = success_json(&out);
     assert_eq!(v["margin"], 0.0);
     // Row-major order; each point is [x = col, y = row].
     let expected = serde_json::json!([[3.0, 2.0], [7.0, 2.0], [3.0, 5.0], [7.0, 5.0]]);
@@ -250,12 +251,7 @@ fn plan_prints_the_spec_json_and_is_reproducible() {
         ])
     };
     let out = run("3");
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let v = success_json(&out);
     let keys: Vec<&str> = v.as_object().unwrap().keys().map(String::as_str).collect();
     let mut expected = vec![
         "planner",
@@ -376,12 +372,7 @@ fn plan_reports_an_unreachable_goal_and_needs_tract_for_the_model() {
             profile,
             "--json",
         ]);
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-        let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        let v = success_json(&out);
         assert_eq!(v["success"], false);
         assert_eq!(v["path"], serde_json::json!([]));
         assert_eq!(v["iterations"], iterations, "{profile}");
@@ -505,8 +496,7 @@ fn plan_with_lta_star_reports_nodes_expanded_and_clean_failures() {
         "0",
         "--json",
     ]);
-    assert!(out.status.success());
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let v = success_json(&out);
     assert_eq!(v["success"], false);
     assert_eq!(v["path"], serde_json::json!([]));
     let text = cnrrt(&[
@@ -634,12 +624,7 @@ fn learned_planners_run_the_shipped_model_without_a_mask() {
             args.extend(["--svg", pic.as_str()]);
         }
         let out = cnrrt(&args);
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-        let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        let v = success_json(&out);
         assert_eq!(v["planner"], planner);
         let inference = v["inference_s"].as_f64().expect("inference_s is a number");
         let time = v["time_s"].as_f64().unwrap();
