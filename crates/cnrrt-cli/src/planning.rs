@@ -166,9 +166,13 @@ impl<'a> Session<'a> {
             radius: args.radius,
             shortcut: args.shortcut,
         };
-        let config = problem.map(|(problem, grid)| {
-            overrides.apply(args.profile.config(args.planner, problem, grid))
-        });
+        // Without overrides the plan derives the profile's settings itself (and searches the
+        // practical profile's walk once, not twice).
+        let config = problem
+            .filter(|_| overrides != cnrrt::ConfigOverrides::default())
+            .map(|(problem, grid)| {
+                overrides.apply(args.profile.config(args.planner, problem, grid))
+            });
         PlanOptions {
             config,
             sampler: Some(args.sampler()),

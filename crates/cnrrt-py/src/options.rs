@@ -114,10 +114,14 @@ impl Settings {
     /// The plan options for `problem` (`None`: the profile's RRT* settings, for validating
     /// the rest), as `cnrrt plan` builds them from its flags.
     pub(crate) fn options(&self, problem: Option<(&Problem, &OccupancyGrid)>) -> PlanOptions {
-        let config = problem.map(|(problem, grid)| {
-            self.overrides
-                .apply(self.profile.config(self.planner, problem, grid))
-        });
+        // Without overrides the plan derives the profile's settings itself (and searches the
+        // practical profile's walk once, not twice).
+        let config = problem
+            .filter(|_| self.overrides != ConfigOverrides::default())
+            .map(|(problem, grid)| {
+                self.overrides
+                    .apply(self.profile.config(self.planner, problem, grid))
+            });
         PlanOptions {
             config,
             sampler: Some(self.sampler),
