@@ -1,5 +1,6 @@
 """Writes the tiny malformed ONNX models the Rust error tests load
-(crates/cnrrt-predict/tests/models/). Each is a single operator, a few hundred bytes.
+(crates/cnrrt-predict/tests/models/), and one well-formed four-channel model that shows what
+the predictor feeds the network. Each is a single operator, a few hundred bytes.
 
     .venv/bin/python training/make_test_models.py
 """
@@ -33,6 +34,24 @@ def conv_model(name, in_shape, cin, cout, out_shape, extra=None):
     onnx.save(model, OUT / f"{name}.onnx")
 
 
+def selector_model(name, cin, picks):
+    """A 1x1 convolution that copies input channel picks[k] to output channel k exactly (no
+    sigmoid): the Rust test reads back what the predictor fed the model."""
+    w = np.zeros((len(picks), cin, 1, 1), dtype=np.float32)
+    for k, i in enumerate(picks):
+        w[k, i, 0, 0] = 1.0
+    graph = helper.make_graph(
+        [helper.make_node("Conv", ["input", "w"], ["masks"])],
+        name,
+        [helper.make_tensor_value_info("input", TensorProto.FLOAT, ["N", cin, "H", "W"])],
+        [helper.make_tensor_value_info("masks", TensorProto.FLOAT, ["N", len(picks), "H", "W"])],
+        [numpy_helper.from_array(w, "w")],
+    )
+    model = helper.make_model(graph, opset_imports=[helper.make_opsetid("", 17)])
+    onnx.checker.check_model(model)
+    onnx.save(model, OUT / f"{name}.onnx")
+
+
 def main():
     OUT.mkdir(parents=True, exist_ok=True)
     # A valid model with symbolic batch and size: the predictor runs it at 1x3x224x224 and,
@@ -47,6 +66,9 @@ def main():
         "half_size_output", [1, 3, 224, 224], 3, 2, [1, 2, 112, 112],
         extra=[("MaxPool", {"kernel_shape": [2, 2], "strides": [2, 2]})],
     )
+    # A four-channel model (the walk encoding) that returns the walk channel as its waypoint
+    # region and the free channel as its path region.
+    selector_model("walk_selector", 4, [3, 0])
     print(f"wrote {sorted(p.name for p in OUT.glob('*.onnx'))}")
 
 

@@ -34,15 +34,17 @@ def write_parity(model: Path, data: Dataset, out: Path, reference=None):
         assert diff <= 1e-4, f"onnxruntime differs from PyTorch by {diff}"
     m, sx, sy, gx, gy = (int(v) for v in data.samples[i])
     entry = data.index["map_list"][m]
-    np.save(out / "input.npy", x[0].astype(np.uint8))
+    # uint8: channels 0-2 are 0 or 1; a walk channel (3) is stored as its byte.
+    as_bytes = lambda a: np.concatenate([a[:3], np.rint(a[3:] * 255)]).astype(np.uint8)
+    np.save(out / "input.npy", as_bytes(x[0]))
     np.save(out / "output.npy", got[0])
     # A frame of another size: obstacles beyond the map (channel 1 = occupied), as the Rust
     # frame pads. Height 256, width 288, so a swapped axis would show.
-    wide = np.zeros((1, 3, 256, 288), dtype=np.float32)
+    wide = np.zeros((1, x.shape[1], 256, 288), dtype=np.float32)
     wide[:, 1] = 1.0
     wide[:, :, :224, :224] = x
     wide_got = ort.InferenceSession(str(model)).run(None, {"input": wide})[0].astype(np.float32)
-    np.save(out / "wide_input.npy", wide[0].astype(np.uint8))
+    np.save(out / "wide_input.npy", as_bytes(wide[0]))
     np.save(out / "wide_output.npy", wide_got[0])
     sample = {
         "density": entry["density"],

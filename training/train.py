@@ -31,7 +31,7 @@ import torch.nn.functional as F
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from cnrrt_train.data import Dataset  # noqa: E402
-from cnrrt_train.model import ARCHITECTURES, Exported, UNet  # noqa: E402
+from cnrrt_train.model import ARCHITECTURES, Exported, UNet, widen_input  # noqa: E402
 from parity import write_parity  # noqa: E402
 
 CHANNELS = ("waypoint", "path")
@@ -157,7 +157,7 @@ def calibrate(net, data, idx, recall_target, batch=32):
 def export(net, out: Path, data: Dataset, offset):
     out.mkdir(parents=True, exist_ok=True)
     model = Exported(net, offset).eval().float()
-    x = torch.zeros(1, 3, data.height, data.width)
+    x = torch.zeros(1, data.channels, data.height, data.width)
     path = out / "guidance.onnx"
     # Height and width are dynamic: the network is fully convolutional, and the Rust predictor
     # may run it at another resolution than 224 (docs/decisions.md, "Maps of any size").
@@ -197,6 +197,8 @@ def main():
     ap.add_argument("--corner-weight", type=float, default=0.0,
                     help="weight of a waypoint BCE term at the convex corners only (0: off, the loss of the first 12 epochs)")
     ap.add_argument("--resume", type=Path, default=None, help="checkpoint.pt to continue from")
+    ap.add_argument("--walk-channel", action="store_true",
+                    help="a fourth input channel, the walk channel of walks.npy (a 3-channel checkpoint is widened, its new weights at zero)")
     ap.add_argument("--max-minutes", type=float, default=0, help="stop after the epoch that ends past this (0: no limit)")
     ap.add_argument("--lr", type=float, default=1e-3)
     ap.add_argument("--seed", type=int, default=0)
@@ -212,7 +214,12 @@ def main():
     rng = np.random.default_rng(args.seed)
     if args.threads:
         torch.set_num_threads(args.threads)
-    data = Dataset(args.data)
+    resumed = None
+    if args.resume:
+        resumed = torch.load(args.resume, weights_only=False)
+    # The checkpoint's channels, widened to 4 when asked (an older checkpoint has 3).
+    in_channels = max(resumed.get("in_channels", 3) if resumed else 3, 4 if args.walk_channel else 3)
+    data = Dataset(args.data, channels=in_channels)
     train_idx, val_idx, test_idx = (data.indices(s) for s in ("train", "val", "test"))
     if args.limit:
         train_idx = train_idx[: args.limit]
@@ -231,14 +238,17 @@ def main():
         print(f"corner term: weight {args.corner_weight}, {share:.4f} of the corners are in the label, "
               f"pos_weight {float(corner_pos_weight):.2f}", flush=True)
     history, first_epoch, previous_seconds, parts = [], 1, 0.0, []
-    resumed = None
-    if args.resume:
-        resumed = torch.load(args.resume, weights_only=False)
+    if resumed is not None:
         # The architecture is the checkpoint's: a resumed run continues the same network.
         args.arch, args.base, args.stem_stride = resumed["arch"], resumed["base"], resumed["stem_stride"]
-    net = UNet(args.base, arch=args.arch, stem_stride=args.stem_stride).to(memory_format=torch.channels_last)
+    net = UNet(args.base, arch=args.arch, stem_stride=args.stem_stride, in_channels=in_channels).to(
+        memory_format=torch.channels_last
+    )
     opt = torch.optim.Adam(net.parameters(), lr=args.lr)
     if resumed is not None:
+        if resumed.get("in_channels", 3) < in_channels:
+            widen_input(resumed["net"], resumed["optimizer"], in_channels)
+            print(f"widened the checkpoint's input to {in_channels} channels (new weights at zero)", flush=True)
         net.load_state_dict(resumed["net"])
         opt.load_state_dict(resumed["optimizer"])
         rng.bit_generator.state = resumed["rng"]
@@ -295,7 +305,7 @@ def main():
         )
         checkpoint = {
             "arch": args.arch, "base": args.base, "stem_stride": args.stem_stride,
-            "net": net.state_dict(), "optimizer": opt.state_dict(),
+            "in_channels": in_channels, "net": net.state_dict(), "optimizer": opt.state_dict(),
             "rng": rng.bit_generator.state, "torch_rng": torch.get_rng_state(),
             "epoch": epoch, "history": history,
             "seconds": previous_seconds + time.time() - started,
@@ -329,7 +339,9 @@ def main():
         "stem_stride": args.stem_stride,
         "parameters": params,
         "outputs": {"0": "waypoint regions (Convex-Neural RRT*)", "1": "path regions (Neural RRT*, Neural Informed RRT*)"},
-        "input": "1x3xHxW float32 (trained at 224x224): free, occupied, start/goal discs of radius 3",
+        "input": f"1x{in_channels}xHxW float32 (trained at 224x224): free, occupied, start/goal discs of radius 3"
+        + (", the walk channel (walks.npy / 255)" if in_channels == 4 else ""),
+        "in_channels": in_channels,
         "dataset": {
             "path": str(args.data),
             "maps": data.index["maps"],

@@ -16,8 +16,20 @@ ENDPOINT_RADIUS = 3.0
 
 
 class Dataset:
-    def __init__(self, root: Path):
+    """`channels` is 3 (the plain encoding) or 4 (and the walk channel of `walks.npy`, which
+    the Rust writer computes: cnrrt_dataset::walk_channel)."""
+
+    def __init__(self, root: Path, channels: int = 3):
         root = Path(root)
+        if channels not in (3, 4):
+            raise ValueError(f"{channels} input channels: expected 3 or 4")
+        self.channels = channels
+        self.walks = None
+        if channels == 4:
+            walks = root / "walks.npy"
+            if not walks.exists():
+                raise FileNotFoundError(f"{walks}: the walk channel needs a dataset written by a cnrrt that writes walks.npy")
+            self.walks = np.load(walks, mmap_mode="r")  # (samples, H, W) uint8
         self.index = json.loads((root / "index.json").read_text())
         self.maps = np.load(root / "maps.npy")  # (maps, H, W) uint8, 1 = occupied
         self.samples = np.load(root / "samples.npy")  # (samples, 5) int32
@@ -40,21 +52,25 @@ class Dataset:
         self._yy, self._xx = yy, xx
         check = np.load(root / "encoding_check.npy")
         for i in range(len(check)):
-            ours = self.encode(i)
+            ours = self.encode(i)[:3]
             assert np.array_equal(ours, check[i]), f"encoding of sample {i} differs from Rust's"
 
     def indices(self, split: str) -> np.ndarray:
         return np.nonzero(self.split == split)[0]
 
     def encode(self, i: int) -> np.ndarray:
-        """(3, H, W) float32: free, occupied, start/goal discs."""
+        """(C, H, W) float32: free, occupied, start/goal discs, and with 4 channels the walk
+        channel (its byte / 255, as cnrrt_dataset::encode_input_with_walk)."""
         m, sx, sy, gx, gy = (int(v) for v in self.samples[i])
         occ = self.maps[m].astype(np.float32)
         ends = np.zeros_like(occ)
         for x, y in ((sx, sy), (gx, gy)):
             d2 = (self._xx - x) ** 2 + (self._yy - y) ** 2
             ends[d2 <= ENDPOINT_RADIUS**2] = 1.0
-        return np.stack([1.0 - occ, occ, ends])
+        planes = [1.0 - occ, occ, ends]
+        if self.walks is not None:
+            planes.append(self.walks[i].astype(np.float32) / np.float32(255))
+        return np.stack(planes)
 
     def batch(self, idx, rng: np.random.Generator | None = None):
         """Inputs and targets for samples `idx`; with `rng`, a random one of the 8 square

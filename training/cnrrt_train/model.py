@@ -45,11 +45,12 @@ ARCHITECTURES = ("unet", "unet-sep")
 
 
 class UNet(nn.Module):
-    """Input (N, 3, H, W) in the dataset's encoding; output (N, 2, H, W) logits."""
+    """Input (N, C, H, W) in the dataset's encoding (C = 3, or 4 with the walk channel);
+    output (N, 2, H, W) logits."""
 
     def __init__(
         self, base: int = 16, outputs: int = 2, arch: str = "unet", stem_stride: int = 2,
-        levels: int | None = None,
+        levels: int | None = None, in_channels: int = 3,
     ):
         super().__init__()
         if arch not in ARCHITECTURES:
@@ -61,14 +62,15 @@ class UNet(nn.Module):
         # a stride-4 one.
         levels = levels or (5 if stem_stride == 2 else 4)
         self.arch, self.base, self.stem_stride, self.levels = arch, base, stem_stride, levels
+        self.in_channels = in_channels
         c = [base * 2**i for i in range(levels)]
         if stem_stride == 2:
-            self.stem = conv_bn(3, c[0], stride=2)
+            self.stem = conv_bn(in_channels, c[0], stride=2)
         else:
             # A 4x4 patch per output cell, every map cell seen (a 3x3 kernel at stride 4 would
             # skip cells, and with them one-cell walls).
             self.stem = nn.Sequential(
-                nn.Conv2d(3, c[0], 4, stride=4, bias=False), nn.BatchNorm2d(c[0]), nn.ReLU(inplace=True)
+                nn.Conv2d(in_channels, c[0], 4, stride=4, bias=False), nn.BatchNorm2d(c[0]), nn.ReLU(inplace=True)
             )
         self.enc = nn.ModuleList(
             [nn.Sequential(block(c[0], c[0]), block(c[0], c[0]))]
@@ -86,6 +88,7 @@ class UNet(nn.Module):
         return (
             f"U-Net ({self.arch}), {kind}, stride-{self.stem_stride} stem, {self.levels} levels, "
             f"base {self.base} channels, ConvTranspose upsampling"
+            + (", input with the walk channel" if self.in_channels == 4 else "")
         )
 
     def forward(self, x: torch.Tensor) -> torch.Tensor:
@@ -101,6 +104,25 @@ class UNet(nn.Module):
             x = self.up[i](x)
             x = self.dec[i](torch.cat([x, skips[i]], dim=1))
         return self.head(x)
+
+
+def widen_input(net_state: dict, optimizer_state: dict, channels: int) -> None:
+    """Grows a checkpoint's first convolution (`stem.0`, the network's first parameter) to
+    `channels` inputs in place, the new ones at weight zero, so the widened network computes
+    exactly what the checkpoint's did until training moves them. Adam's moments for that
+    weight grow the same way (zeros: no history yet)."""
+    key = "stem.0.weight"
+    w = net_state[key]
+    extra = channels - w.shape[1]
+    if extra <= 0:
+        return
+    grow = lambda t: torch.cat([t, t.new_zeros(t.shape[0], extra, *t.shape[2:])], dim=1)
+    net_state[key] = grow(w)
+    first = optimizer_state["state"].get(0)
+    if first is not None:
+        for k in ("exp_avg", "exp_avg_sq"):
+            assert first[k].shape == w.shape, "the optimiser's first parameter is not the stem"
+            first[k] = grow(first[k])
 
 
 class Exported(nn.Module):

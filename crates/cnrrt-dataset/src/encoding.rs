@@ -1,7 +1,7 @@
 //! The one input encoding and the two label masks, shared by the dataset, the Python
 //! training code (`training/`) and the Rust predictor.
 use cnrrt_core::Point;
-use cnrrt_grid::{OccupancyGrid, segment_cells};
+use cnrrt_grid::{OccupancyGrid, segment_cells, step_field};
 
 /// Input channels.
 pub const CHANNELS: usize = 3;
@@ -42,6 +42,88 @@ pub fn encode_input(grid: &OccupancyGrid, start: &Point, goal: &Point) -> Vec<f3
             x[2 * n + i] = 1.0;
         }
     }
+    x
+}
+
+/// Input channels of the walk encoding ([`encode_input_with_walk`]): the three of
+/// [`encode_input`] and the walk channel ([`walk_channel`]).
+pub const WALK_CHANNELS: usize = 4;
+
+/// The detour, in steps, at which the walk channel falls to half its peak.
+pub const WALK_SCALE: u32 = 16;
+
+/// The walk channel of a query, row-major, one byte a cell: how little a 4-connected walk
+/// through free cells from the start to the goal must detour to pass through the cell.
+///
+/// With `s(c)` and `g(c)` the fewest edge-to-edge steps from the start's and the goal's cell
+/// to `c` ([`cnrrt_grid::grid_step_field`]) and `best` the least `s + g` over the cells, a
+/// cell's detour is `e = s(c) + g(c) − best` and its byte is
+/// `round(255 · WALK_SCALE / (WALK_SCALE + e))`: 255 on the shortest walks, 127 or 128 at a
+/// detour of [`WALK_SCALE`]. Cells that either walk cannot reach (occupied ones included),
+/// and every cell when start and goal are not joined or lie outside the map, are 0. It is the
+/// global part of the answer that a small network cannot see across a maze: which corridors
+/// lead from start to goal at all (docs/model.md).
+///
+/// ```
+/// use cnrrt_core::Point;
+/// use cnrrt_dataset::walk_channel;
+/// use cnrrt_grid::OccupancyGrid;
+/// // A dead end below the corridor: its cell is a detour of 2 steps.
+/// let g = OccupancyGrid::from_ascii("....\n#.##").unwrap();
+/// let q = walk_channel(&g, &Point::new(0.0, 0.0), &Point::new(3.0, 0.0));
+/// assert_eq!(&q[..4], &[255, 255, 255, 255]);
+/// assert_eq!(q[5], 227); // round(255 · 16 / 18)
+/// assert_eq!((q[4], q[6]), (0, 0)); // occupied
+/// ```
+pub fn walk_channel(grid: &OccupancyGrid, start: &Point, goal: &Point) -> Vec<u8> {
+    let n = grid.width() * grid.height();
+    let (Some(s), Some(g)) = (grid.cell_of(start), grid.cell_of(goal)) else {
+        return vec![0; n];
+    };
+    let (from_start, from_goal) = (step_field(grid, s), step_field(grid, g));
+    // u32::MAX marks a cell a walk does not reach; the sum of two reached counts fits. An
+    // occupied start or goal begins its own walk but is 0 like every occupied cell.
+    let cells = grid.cells();
+    let through = |i: usize| match (from_start[i], from_goal[i]) {
+        (u32::MAX, _) | (_, u32::MAX) => None,
+        _ if cells[i] => None,
+        (a, b) => Some(a + b),
+    };
+    let Some(best) = (0..n).filter_map(through).min() else {
+        return vec![0; n];
+    };
+    (0..n)
+        .map(|i| {
+            through(i).map_or(0, |t| {
+                let d = WALK_SCALE + (t - best);
+                // Integer rounding, so every platform writes the same bytes.
+                ((255 * WALK_SCALE + d / 2) / d) as u8
+            })
+        })
+        .collect()
+}
+
+/// The walk encoding of a query: [`encode_input`]'s three channels, then the walk channel
+/// ([`walk_channel`]) as its byte / 255, `4 × height × width` row-major `f32`. Models whose
+/// input has four channels read this.
+///
+/// ```
+/// use cnrrt_core::Point;
+/// use cnrrt_dataset::{encode_input, encode_input_with_walk};
+/// use cnrrt_grid::OccupancyGrid;
+/// let g = OccupancyGrid::from_ascii("....\n....").unwrap();
+/// let (s, t) = (Point::new(0.0, 0.0), Point::new(3.0, 0.0));
+/// let x = encode_input_with_walk(&g, &s, &t);
+/// assert_eq!(&x[..24], &encode_input(&g, &s, &t)[..]);
+/// assert_eq!((x[24], x[24 + 4]), (1.0, 227.0 / 255.0)); // detour 0, and 2 below it
+/// ```
+pub fn encode_input_with_walk(grid: &OccupancyGrid, start: &Point, goal: &Point) -> Vec<f32> {
+    let mut x = encode_input(grid, start, goal);
+    x.extend(
+        walk_channel(grid, start, goal)
+            .into_iter()
+            .map(|q| f32::from(q) / 255.0),
+    );
     x
 }
 

@@ -24,7 +24,8 @@ pub use build::{
     Dataset, DatasetError, DatasetOptions, MapKind, MapRecord, Sample, Split, build, write,
 };
 pub use encoding::{
-    CHANNELS, ENDPOINT_RADIUS, PATH_RADIUS, WAYPOINT_RADIUS, encode_input, path_mask, waypoint_mask,
+    CHANNELS, ENDPOINT_RADIUS, PATH_RADIUS, WALK_CHANNELS, WALK_SCALE, WAYPOINT_RADIUS,
+    encode_input, encode_input_with_walk, path_mask, walk_channel, waypoint_mask,
 };
 #[cfg(feature = "progress")]
 pub use progress::progress_bar;

@@ -2,9 +2,11 @@
 use cnrrt_core::Point;
 use cnrrt_corners::convex_corners;
 use cnrrt_dataset::{
-    DatasetOptions, Split, build, encode_input, npy, path_mask, waypoint_mask, write,
+    DatasetOptions, Split, WALK_SCALE, build, encode_input, encode_input_with_walk, npy, path_mask,
+    walk_channel, waypoint_mask, write,
 };
-use cnrrt_grid::{OccupancyGrid, segment_cells};
+use cnrrt_grid::{OccupancyGrid, grid_steps, segment_cells};
+use proptest::prelude::*;
 
 fn small() -> DatasetOptions {
     DatasetOptions {
@@ -141,6 +143,7 @@ fn files_are_valid_npy_with_the_documented_shapes() {
         ("waypoints.npy", "(6, 224, 28)", "|u1"),
         ("paths.npy", "(6, 224, 28)", "|u1"),
         ("encoding_check.npy", "(2, 3, 224, 224)", "<f4"),
+        ("walks.npy", "(6, 224, 224)", "|u1"),
     ] {
         let bytes = std::fs::read(dir.join(file)).unwrap();
         assert_eq!(&bytes[..8], b"\x93NUMPY\x01\x00", "{file}");
@@ -236,4 +239,109 @@ fn families_mix_in_and_regenerate_from_their_seeds() {
         ..options
     };
     assert!(matches!(build(&no_city, |_| {}), Err(DatasetError::NoCity)));
+}
+
+/// The walk channel's byte from its definition, with the detour measured by `grid_steps` (an
+/// A* search of its own) between the cells: the fewest steps start → cell → goal against the
+/// fewest start → goal.
+fn walk_by_definition(g: &OccupancyGrid, s: (usize, usize), t: (usize, usize)) -> Vec<u8> {
+    let Some(best) = grid_steps(g, s, t) else {
+        return vec![0; g.width() * g.height()];
+    };
+    (0..g.height())
+        .flat_map(|r| (0..g.width()).map(move |c| (r, c)))
+        .map(
+            |cell| match (grid_steps(g, s, cell), grid_steps(g, cell, t)) {
+                (Some(a), Some(b)) => {
+                    let d = (WALK_SCALE as f64) + (a + b - best) as f64;
+                    (255.0 * WALK_SCALE as f64 / d).round() as u8
+                }
+                _ => 0,
+            },
+        )
+        .collect()
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(150))]
+    /// Against its definition, the same from either end, and 255 exactly on shortest walks.
+    #[test]
+    fn walk_channel_follows_its_definition(
+        (w, h) in (1usize..14, 1usize..14),
+        bits in proptest::collection::vec(proptest::bool::weighted(0.3), 14 * 14),
+        ends in ((0usize..14, 0usize..14), (0usize..14, 0usize..14)),
+    ) {
+        let g = OccupancyGrid::from_cells(w, h, bits[..w * h].to_vec()).unwrap();
+        let (s, t) = ((ends.0.0 % h, ends.0.1 % w), (ends.1.0 % h, ends.1.1 % w));
+        let point = |(r, c): (usize, usize)| Point::new(c as f64, r as f64);
+        let q = walk_channel(&g, &point(s), &point(t));
+        // On free endpoints the definition holds as written (an occupied start reaches
+        // nothing by grid_steps, and its field starts from it anyway, so compare only there).
+        if g.get(s.0, s.1) == Some(false) && g.get(t.0, t.1) == Some(false) {
+            prop_assert_eq!(&q, &walk_by_definition(&g, s, t));
+            if grid_steps(&g, s, t).is_some() {
+                prop_assert_eq!(q[s.0 * w + s.1], 255);
+                prop_assert_eq!(q[t.0 * w + t.1], 255);
+            }
+        }
+        prop_assert_eq!(&q, &walk_channel(&g, &point(t), &point(s)));
+        for (i, &occ) in g.cells().iter().enumerate() {
+            if occ {
+                prop_assert_eq!(q[i], 0);
+            }
+        }
+    }
+}
+
+#[test]
+fn walk_channel_is_zero_without_a_walk_and_off_the_map() {
+    // A wall across the map: start and goal are not joined.
+    let g = OccupancyGrid::from_ascii("....\n####\n....").unwrap();
+    let zero = vec![0u8; 12];
+    assert_eq!(
+        walk_channel(&g, &Point::new(0.0, 0.0), &Point::new(0.0, 2.0)),
+        zero
+    );
+    assert_eq!(
+        walk_channel(&g, &Point::new(0.0, 0.0), &Point::new(9.0, 0.0)),
+        zero
+    );
+    let x = encode_input_with_walk(&g, &Point::new(0.0, 0.0), &Point::new(3.0, 0.0));
+    assert_eq!(x.len(), 4 * 12);
+    assert_eq!(
+        &x[..36],
+        &encode_input(&g, &Point::new(0.0, 0.0), &Point::new(3.0, 0.0))[..]
+    );
+    assert_eq!(&x[36..40], &[1.0; 4]); // the top row is the shortest walk
+    assert_eq!(&x[40..], &[0.0; 8]);
+}
+
+/// `walks.npy` holds each sample's walk channel, in sample order.
+#[test]
+fn walks_file_holds_each_samples_walk_channel() {
+    let data = build(
+        &DatasetOptions {
+            maps: 2,
+            pairs_per_map: 2,
+            ..DatasetOptions::default()
+        },
+        |_| {},
+    )
+    .unwrap();
+    let dir = std::env::temp_dir().join(format!("cnrrt-walks-{}", std::process::id()));
+    write(&data, &dir).unwrap();
+    let bytes = std::fs::read(dir.join("walks.npy")).unwrap();
+    let len = u16::from_le_bytes([bytes[8], bytes[9]]) as usize;
+    let body = &bytes[10 + len..];
+    let n = 224 * 224;
+    assert_eq!(body.len(), data.samples.len() * n);
+    for (i, s) in data.samples.iter().enumerate() {
+        let q = walk_channel(&data.maps[s.map].planning, &s.start, &s.goal);
+        assert_eq!(&body[i * n..(i + 1) * n], &q[..], "sample {i}");
+        assert!(
+            q.contains(&255),
+            "sample {i}: LTA* joined it, so a walk exists"
+        );
+    }
+    std::fs::remove_dir_all(&dir).ok();
 }

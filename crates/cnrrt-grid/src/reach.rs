@@ -179,3 +179,69 @@ pub fn grid_steps(grid: &OccupancyGrid, from: (usize, usize), to: (usize, usize)
         std::mem::swap(&mut now, &mut later);
     }
 }
+
+/// The fewest edge-to-edge steps through free cells from cell `from` (`(row, col)`) to every
+/// cell, row-major; `None` for the cells no such walk reaches (occupied ones included).
+///
+/// A breadth-first search over the 4-connected free cells, the rule of [`Regions`]: linear
+/// time and memory. `from` itself is the walk's first cell even when it is occupied, so a
+/// start that a coarser copy of the map covers (the model's squashed frame) still spreads into
+/// the free cells beside it; outside the map, nothing is reached.
+///
+/// ```
+/// use cnrrt_grid::{OccupancyGrid, grid_step_field};
+/// let g = OccupancyGrid::from_ascii("....\n###.\n....").unwrap();
+/// let steps = grid_step_field(&g, (0, 0));
+/// assert_eq!(steps[2 * 4], Some(8)); // round the wall's gap, as grid_steps finds
+/// assert_eq!(steps[4], None); // occupied
+/// ```
+pub fn grid_step_field(grid: &OccupancyGrid, from: (usize, usize)) -> Vec<Option<u32>> {
+    step_field(grid, from)
+        .into_iter()
+        .map(|s| (s != NONE).then_some(s))
+        .collect()
+}
+
+/// [`grid_step_field`] with `u32::MAX` for the cells not reached: the form the walk channel
+/// reads, without an `Option` per cell.
+#[doc(hidden)]
+pub fn step_field(grid: &OccupancyGrid, from: (usize, usize)) -> Vec<u32> {
+    let (w, h) = (grid.width(), grid.height());
+    let cells = grid.cells();
+    let mut steps = vec![NONE; w * h];
+    if from.0 >= h || from.1 >= w {
+        return steps;
+    }
+    let start = from.0 * w + from.1;
+    steps[start] = 0;
+    // One queue: cells enter in order of their steps, so each cell's first visit is its
+    // fewest.
+    let mut queue = Vec::with_capacity(w * h);
+    queue.push(start as u32);
+    let mut head = 0;
+    while head < queue.len() {
+        let i = queue[head] as usize;
+        head += 1;
+        let d = steps[i] + 1;
+        let c = i % w;
+        let mut visit = |j: usize| {
+            if !cells[j] && steps[j] == NONE {
+                steps[j] = d;
+                queue.push(j as u32);
+            }
+        };
+        if c > 0 {
+            visit(i - 1);
+        }
+        if c + 1 < w {
+            visit(i + 1);
+        }
+        if i >= w {
+            visit(i - w);
+        }
+        if i + w < w * h {
+            visit(i + w);
+        }
+    }
+    steps
+}

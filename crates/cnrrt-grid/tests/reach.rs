@@ -1,7 +1,7 @@
 //! `Regions` against a search that uses the segment rule itself: moves to any cell within
 //! two rows and columns whose straight segment is valid.
 use cnrrt_core::Validity;
-use cnrrt_grid::{OccupancyGrid, Regions, grid_steps};
+use cnrrt_grid::{OccupancyGrid, Regions, grid_step_field, grid_steps};
 use proptest::prelude::*;
 
 fn reachable_by_segments(g: &OccupancyGrid, from: (usize, usize)) -> Vec<bool> {
@@ -117,5 +117,48 @@ proptest! {
             }
         }
         prop_assert_eq!(grid_steps(&g, from, (h, 0)), None);
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(200))]
+    /// The breadth-first field against the relaxation, from a free cell and from an occupied
+    /// one (whose walks start with a step into a free neighbour), and against `grid_steps`.
+    #[test]
+    fn grid_step_field_equals_relaxation(
+        (w, h) in (1usize..16, 1usize..16),
+        bits in proptest::collection::vec(proptest::bool::weighted(0.35), 16 * 16),
+        from in (0usize..16, 0usize..16),
+    ) {
+        let g = OccupancyGrid::from_cells(w, h, bits[..w * h].to_vec()).unwrap();
+        let from = (from.0 % h, from.1 % w);
+        let field = grid_step_field(&g, from);
+        let free = |(r, c): (usize, usize)| g.get(r, c) == Some(false);
+        let reference: Vec<Option<usize>> = if free(from) {
+            steps_by_relaxation(&g, from)
+        } else {
+            let (r, c) = from;
+            let around = [(r.wrapping_sub(1), c), (r + 1, c), (r, c.wrapping_sub(1)), (r, c + 1)];
+            let mut best: Vec<Option<usize>> = vec![None; w * h];
+            for n in around.into_iter().filter(|&(rr, cc)| rr < h && cc < w && free((rr, cc))) {
+                for (b, d) in best.iter_mut().zip(steps_by_relaxation(&g, n)) {
+                    if let Some(d) = d && b.is_none_or(|x| d + 1 < x) {
+                        *b = Some(d + 1);
+                    }
+                }
+            }
+            best[r * w + c] = Some(0);
+            best
+        };
+        for r in 0..h {
+            for c in 0..w {
+                let i = r * w + c;
+                prop_assert_eq!(field[i].map(|s| s as usize), reference[i], "to {:?}", (r, c));
+                if free(from) {
+                    prop_assert_eq!(field[i].map(|s| s as usize), grid_steps(&g, from, (r, c)));
+                }
+            }
+        }
+        prop_assert!(grid_step_field(&g, (h, 0)).iter().all(Option::is_none));
     }
 }

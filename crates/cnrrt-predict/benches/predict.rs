@@ -1,4 +1,5 @@
-//! Inference on one 224×224 map (the paper's query size), on one core, and the model load.
+//! Inference on one 224×224 map (the paper's query size), on one core, the walk channel a
+//! four-channel model reads, and the model load.
 //! The model is `fixtures/models/guidance.onnx`, or the file named by `CNRRT_BENCH_MODEL`.
 use cnrrt_core::Point;
 use cnrrt_grid::OccupancyGrid;
@@ -33,6 +34,10 @@ fn inference(c: &mut Criterion) {
     let (start, goal) = (Point::new(10.0, 10.0), Point::new(210.0, 210.0));
     c.bench_function("predict_224", |b| {
         b.iter(|| predictor.predict(black_box(&grid), &start, &goal).unwrap())
+    });
+    // The fourth input channel of a walk-encoded model: two breadth-first searches.
+    c.bench_function("walk_channel_224", |b| {
+        b.iter(|| cnrrt_dataset::walk_channel(black_box(&grid), &start, &goal))
     });
     let mut group = c.benchmark_group("predictor_load");
     group.sample_size(10);

@@ -273,6 +273,31 @@ impl ModelFrame {
         OccupancyGrid::from_cells(fw, fh, occupied).expect("a frame no larger than its map or 224")
     }
 
+    /// A map channel (`width × height`, row-major) in the frame: each frame cell takes the
+    /// largest value among the map cells whose centres it holds, and 0 where it holds none
+    /// (the padding). The predictor frames the walk channel this way, so a passage that
+    /// squashing closes in [`Self::grid`] still shows in it.
+    ///
+    /// ```
+    /// use cnrrt_predict::ModelFrame;
+    /// let big = ModelFrame::new(448, 448);
+    /// let mut channel = vec![0u8; 448 * 448];
+    /// channel[448 + 1] = 200; // map cell (1, 1), in frame cell (0, 0)
+    /// let framed = big.to_frame_max(&channel);
+    /// assert_eq!((framed.len(), framed[0], framed[1]), (224 * 224, 200, 0));
+    /// ```
+    pub fn to_frame_max(&self, channel: &[u8]) -> Vec<u8> {
+        let mut out = vec![0u8; self.frame_width * self.frame_height];
+        for r in 0..self.height {
+            for c in 0..self.width {
+                let (mr, mc) = self.model_cell(r, c);
+                let cell = &mut out[mr * self.frame_width + mc];
+                *cell = (*cell).max(channel[r * self.width + c]);
+            }
+        }
+        out
+    }
+
     /// A frame channel (`frame_width × frame_height`, row-major) brought back to the map's size.
     pub fn to_map(&self, channel: &[f32]) -> Vec<f32> {
         let mut out = Vec::with_capacity(self.width * self.height);

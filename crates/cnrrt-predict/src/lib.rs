@@ -12,7 +12,9 @@
 //! robustness experiment (paper §4.5).
 //!
 //! The model contract: one float32 input `1×3×224×224` in the encoding of
-//! [`cnrrt_dataset::encode_input`], one float32 output `1×2×224×224` of probabilities. A model
+//! [`cnrrt_dataset::encode_input`], or `1×4×224×224` in the walk encoding of
+//! [`cnrrt_dataset::encode_input_with_walk`] (the predictor reads which from the file), and
+//! one float32 output `1×2×224×224` of probabilities. A model
 //! whose file leaves height and width free (as `training/train.py` exports it) also runs on
 //! larger frames. Maps of another size are fitted to the model by [`ModelFrame`] under a
 //! [`FramePolicy`]: padding small maps, and for large ones either downscaling
@@ -42,7 +44,10 @@ pub use predictor::{MaskKind, PredictError, Prediction, Predictor};
 
 /// The side of the square input and output the shipped model works at.
 pub const MODEL_SIDE: usize = 224;
-/// Input channels (free, occupied, start/goal).
+/// Input channels of the plain encoding (free, occupied, start/goal).
 pub const INPUT_CHANNELS: usize = cnrrt_dataset::CHANNELS;
+/// Input channels of the walk encoding (those three and the walk channel,
+/// [`cnrrt_dataset::walk_channel`]); a model whose file declares four reads it.
+pub const WALK_INPUT_CHANNELS: usize = cnrrt_dataset::WALK_CHANNELS;
 /// Output channels: 0 = waypoint regions, 1 = path regions.
 pub const OUTPUT_CHANNELS: usize = 2;

@@ -1,6 +1,6 @@
 //! Loading the ONNX model with tract and running it.
 use crate::frame::{FramePolicy, ModelFrame};
-use crate::{INPUT_CHANNELS, MODEL_SIDE, OUTPUT_CHANNELS};
+use crate::{INPUT_CHANNELS, MODEL_SIDE, OUTPUT_CHANNELS, WALK_INPUT_CHANNELS};
 use cnrrt_core::Point;
 use cnrrt_grid::{Mask, OccupancyGrid};
 use std::collections::HashMap;
@@ -44,7 +44,9 @@ pub enum PredictError {
         found: String,
     },
     /// The model's input has the wrong number of channels.
-    #[error("model {name} takes {found} input channels; expected 3 (free, occupied, start/goal)")]
+    #[error(
+        "model {name} takes {found} input channels; expected 3 (free, occupied, start/goal) or 4 (those and the walk channel)"
+    )]
     InputChannels {
         /// The model's path or name.
         name: String,
@@ -177,6 +179,7 @@ pub struct Predictor {
     model: Arc<InferenceModel>,
     plans: Arc<Mutex<Plans>>,
     any_size: bool,
+    channels: usize,
     policy: FramePolicy,
     name: String,
     load_time: Duration,
@@ -205,21 +208,22 @@ impl Predictor {
         let model = tract_onnx::onnx()
             .model_for_read(&mut &bytes[..])
             .map_err(not_onnx)?;
-        let any_size = check_declared_input(&model, &name)?;
-        let plan = optimise(&model, MODEL_SIDE, MODEL_SIDE, &name)?;
+        let (any_size, channels) = check_declared_input(&model, &name)?;
+        let plan = optimise(&model, channels, MODEL_SIDE, MODEL_SIDE, &name)?;
         let mut plans = HashMap::new();
         plans.insert((MODEL_SIDE, MODEL_SIDE), plan);
         let predictor = Self {
             model: Arc::new(model),
             plans: Arc::new(Mutex::new(plans)),
             any_size,
+            channels,
             policy: FramePolicy::default(),
             name,
             load_time: Duration::ZERO,
         };
         // The warm-up run: a process's first run pays one-time costs (tract's kernel choice,
         // first-touch memory), which belong to loading, not to the first query.
-        let empty = vec![0.0; INPUT_CHANNELS * MODEL_SIDE * MODEL_SIDE];
+        let empty = vec![0.0; channels * MODEL_SIDE * MODEL_SIDE];
         predictor.run_frame(&empty, MODEL_SIDE, MODEL_SIDE)?;
         Ok(Self {
             load_time: started.elapsed(),
@@ -256,6 +260,19 @@ impl Predictor {
         self.any_size
     }
 
+    /// The input channels the model reads: 3 ([`cnrrt_dataset::encode_input`]) or 4, the walk
+    /// encoding ([`cnrrt_dataset::encode_input_with_walk`]); chosen from the file's input.
+    ///
+    /// ```no_run
+    /// use cnrrt_predict::{INPUT_CHANNELS, Predictor};
+    /// let predictor = Predictor::load("fixtures/models/guidance.onnx")?;
+    /// assert_eq!(predictor.input_channels(), INPUT_CHANNELS);
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    pub fn input_channels(&self) -> usize {
+        self.channels
+    }
+
     /// The model's path or name.
     pub fn name(&self) -> &str {
         &self.name
@@ -288,8 +305,15 @@ impl Predictor {
         }
         let frame = self.frame(grid.width(), grid.height());
         let model_grid = frame.grid(grid);
-        let input =
+        let mut input =
             cnrrt_dataset::encode_input(&model_grid, &frame.to_model(start), &frame.to_model(goal));
+        if self.channels == WALK_INPUT_CHANNELS {
+            // On the planning grid at its own resolution, then pooled into the frame: on a
+            // 224 map this is `encode_input_with_walk` exactly, and on a larger one the walk
+            // keeps the narrow passages that squashing closes.
+            let walk = frame.to_frame_max(&cnrrt_dataset::walk_channel(grid, start, goal));
+            input.extend(walk.into_iter().map(|q| f32::from(q) / 255.0));
+        }
         let (fw, fh) = (frame.frame_width(), frame.frame_height());
         let output = self.run_frame(&input, fw, fh)?;
         let side = fw * fh;
@@ -305,8 +329,10 @@ impl Predictor {
         })
     }
 
-    /// Runs the model on an encoded input (`3 × 224 × 224`, channel-major, as
-    /// [`cnrrt_dataset::encode_input`] makes it); returns `2 × 224 × 224` probabilities.
+    /// Runs the model on an encoded input (`C × 224 × 224`, channel-major, as
+    /// [`cnrrt_dataset::encode_input`] makes it for `C` = 3, or
+    /// [`cnrrt_dataset::encode_input_with_walk`] for `C` = 4: see [`Self::input_channels`]);
+    /// returns `2 × 224 × 224` probabilities.
     pub fn run_encoded(&self, input: &[f32]) -> Result<Vec<f32>, PredictError> {
         self.run_frame(input, MODEL_SIDE, MODEL_SIDE)
     }
@@ -326,7 +352,7 @@ impl Predictor {
         };
         let plan = self.plan(width, height)?;
         let tensor =
-            Tensor::from_shape(&[1, INPUT_CHANNELS, height, width], input).map_err(failed)?;
+            Tensor::from_shape(&[1, self.channels, height, width], input).map_err(failed)?;
         let outputs = plan.run(tvec!(tensor.into())).map_err(failed)?;
         let view = outputs[0].to_plain_array_view::<f32>().map_err(failed)?;
         Ok(view.iter().copied().collect())
@@ -345,7 +371,7 @@ impl Predictor {
         if let Some(plan) = cached {
             return Ok(plan);
         }
-        let plan = optimise(&self.model, width, height, &self.name)?;
+        let plan = optimise(&self.model, self.channels, width, height, &self.name)?;
         self.plans
             .lock()
             .unwrap_or_else(|e| e.into_inner())
@@ -354,14 +380,15 @@ impl Predictor {
     }
 }
 
-/// `model` optimised for a `1 × 3 × height × width` input, its output checked.
+/// `model` optimised for a `1 × channels × height × width` input, its output checked.
 fn optimise(
     model: &InferenceModel,
+    channels: usize,
     width: usize,
     height: usize,
     name: &str,
 ) -> Result<Arc<TypedRunnableModel>, PredictError> {
-    let input = f32::fact([1, INPUT_CHANNELS, height, width]);
+    let input = f32::fact([1, channels, height, width]);
     let typed = model
         .clone()
         .with_input_fact(0, input.into())
@@ -369,7 +396,7 @@ fn optimise(
         .map_err(|e| PredictError::InputShape {
             name: name.to_string(),
             found: format!(
-                "an input tract cannot run at 1x3x{height}x{width} ({})",
+                "an input tract cannot run at 1x{channels}x{height}x{width} ({})",
                 first_line(&e)
             ),
         })?;
@@ -391,10 +418,11 @@ fn first_line(e: &TractError) -> String {
     }
 }
 
-/// Checks what the file declares before tract is asked to run it at 1×3×224×224, so a wrong
+/// Checks what the file declares before tract is asked to run it at 1×C×224×224, so a wrong
 /// model gets a specific error rather than a failure deep in the optimiser. Returns whether
-/// height and width are left free (the model runs on any frame size).
-fn check_declared_input(model: &InferenceModel, name: &str) -> Result<bool, PredictError> {
+/// height and width are left free (the model runs on any frame size), and the input channels:
+/// 3 (the plain encoding, also when the file leaves them free) or 4 (with the walk channel).
+fn check_declared_input(model: &InferenceModel, name: &str) -> Result<(bool, usize), PredictError> {
     if model.inputs.len() != 1 {
         return Err(PredictError::InputShape {
             name: name.to_string(),
@@ -432,8 +460,12 @@ fn check_declared_input(model: &InferenceModel, name: &str) -> Result<bool, Pred
             found: format!("an input of shape {}", shown()),
         });
     }
+    let channels = match dims.get(1) {
+        Some(Some(c)) if *c == WALK_INPUT_CHANNELS as i64 => WALK_INPUT_CHANNELS,
+        _ => INPUT_CHANNELS,
+    };
     if let Some(Some(c)) = dims.get(1)
-        && *c != INPUT_CHANNELS as i64
+        && *c != channels as i64
     {
         {
             return Err(PredictError::InputChannels {
@@ -442,12 +474,7 @@ fn check_declared_input(model: &InferenceModel, name: &str) -> Result<bool, Pred
             });
         }
     }
-    let expected = [
-        1,
-        INPUT_CHANNELS as i64,
-        MODEL_SIDE as i64,
-        MODEL_SIDE as i64,
-    ];
+    let expected = [1, channels as i64, MODEL_SIDE as i64, MODEL_SIDE as i64];
     for (d, e) in dims.iter().zip(expected) {
         if let Some(v) = d
             && *v != e
@@ -460,7 +487,10 @@ fn check_declared_input(model: &InferenceModel, name: &str) -> Result<bool, Pred
             }
         }
     }
-    Ok(dims.len() == 4 && dims[2].is_none() && dims[3].is_none())
+    Ok((
+        dims.len() == 4 && dims[2].is_none() && dims[3].is_none(),
+        channels,
+    ))
 }
 
 fn check_output(

@@ -50,13 +50,30 @@ fn assert_top_left_equal(map: &Prediction, padded: &Prediction) {
     }
 }
 
+/// A parity input as the network reads it: channels 0-2 are stored as 0 or 1, a walk channel
+/// (3) as its byte (training/parity.py).
+fn decode_input(bytes: &[u8], cells: usize) -> Vec<f32> {
+    bytes
+        .iter()
+        .enumerate()
+        .map(|(i, &v)| {
+            if i / cells == 3 {
+                f32::from(v) / 255.0
+            } else {
+                f32::from(v)
+            }
+        })
+        .collect()
+}
+
 #[test]
 fn rust_output_matches_python_within_1e_4() {
     let dir = repo().join("fixtures/models/parity");
     let (descr, shape, input) = read_npy(&dir.join("input.npy"));
+    let channels = shipped().input_channels();
     assert_eq!(
         (descr.as_str(), shape.as_slice()),
-        ("|u1", &[3, 224, 224][..])
+        ("|u1", &[channels, 224, 224][..])
     );
     let (descr, shape, output) = read_npy(&dir.join("output.npy"));
     assert_eq!(
@@ -67,7 +84,7 @@ fn rust_output_matches_python_within_1e_4() {
         .chunks_exact(4)
         .map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]]))
         .collect();
-    let x: Vec<f32> = input.iter().map(|&v| f32::from(v)).collect();
+    let x = decode_input(&input, 224 * 224);
     let got = shipped().run_encoded(&x).unwrap();
     assert_eq!(got.len(), expected.len());
     let worst = got
@@ -86,14 +103,14 @@ fn rust_output_matches_python_within_1e_4() {
 fn rust_matches_python_on_a_frame_of_another_size() {
     let dir = repo().join("fixtures/models/parity");
     let (_, shape, input) = read_npy(&dir.join("wide_input.npy"));
-    assert_eq!(shape, [3, 256, 288]);
+    assert_eq!(shape, [shipped().input_channels(), 256, 288]);
     let (_, shape, output) = read_npy(&dir.join("wide_output.npy"));
     assert_eq!(shape, [2, 256, 288]);
     let expected: Vec<f32> = output
         .chunks_exact(4)
         .map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]]))
         .collect();
-    let x: Vec<f32> = input.iter().map(|&v| f32::from(v)).collect();
+    let x = decode_input(&input, 256 * 288);
     assert!(shipped().runs_any_size());
     let got = shipped().run_frame(&x, 288, 256).unwrap();
     let worst = got
@@ -187,10 +204,13 @@ fn the_python_input_is_the_rust_encoding_of_the_same_sample() {
             sample[k][1].as_f64().unwrap(),
         )
     };
-    let ours = cnrrt_dataset::encode_input(&map.planning, &xy("start"), &xy("goal"));
+    let ours = if shipped().input_channels() == cnrrt_predict::WALK_INPUT_CHANNELS {
+        cnrrt_dataset::encode_input_with_walk(&map.planning, &xy("start"), &xy("goal"))
+    } else {
+        cnrrt_dataset::encode_input(&map.planning, &xy("start"), &xy("goal"))
+    };
     let (_, _, python) = read_npy(&dir.join("input.npy"));
-    let python: Vec<f32> = python.iter().map(|&v| f32::from(v)).collect();
-    assert_eq!(ours, python);
+    assert_eq!(ours, decode_input(&python, 224 * 224));
 }
 
 #[test]
@@ -362,4 +382,42 @@ fn non_finite_points_are_rejected() {
         .predict(&grid, &Point::new(f64::NAN, 1.0), &Point::new(3.0, 3.0))
         .unwrap_err();
     assert!(matches!(e, PredictError::Query(_)));
+}
+
+/// A four-channel model is fed the walk encoding: on a 224 map exactly
+/// `encode_input_with_walk`, and on a larger one the walk of the full-resolution grid pooled
+/// into the frame, so a one-cell gap that squashing closes still carries the walk.
+#[test]
+fn a_four_channel_model_reads_the_walk_of_the_planning_grid() {
+    let p = Predictor::load(test_model("walk_selector.onnx")).unwrap();
+    assert_eq!(p.input_channels(), cnrrt_predict::WALK_INPUT_CHANNELS);
+    // A wall across the map at column 110 with a one-cell gap at row 100.
+    let wall = |side: usize| move |r: usize, c: usize| c == side / 2 - 2 && r != 100;
+    let grid = OccupancyGrid::from_fn(224, 224, wall(224)).unwrap();
+    let (s, g) = (Point::new(20.0, 20.0), Point::new(200.0, 200.0));
+    let walk = cnrrt_dataset::walk_channel(&grid, &s, &g);
+    let got = p.predict(&grid, &s, &g).unwrap();
+    let expected: Vec<f32> = walk.iter().map(|&q| f32::from(q) / 255.0).collect();
+    assert_eq!(got.probabilities(MaskKind::Waypoint), &expected[..]);
+    let x = cnrrt_dataset::encode_input_with_walk(&grid, &s, &g);
+    assert_eq!(&x[3 * 224 * 224..], &expected[..]);
+    assert_eq!(got.probabilities(MaskKind::Path), &x[..224 * 224]);
+
+    // 448 a side, squashed 2:1: the gap closes in the frame's grid, not in the walk.
+    let big = OccupancyGrid::from_fn(448, 448, wall(448)).unwrap();
+    let (s, g) = (Point::new(40.0, 40.0), Point::new(400.0, 400.0));
+    let frame = ModelFrame::new(448, 448);
+    let framed = frame.grid(&big);
+    assert!(!cnrrt_grid::Regions::new(&framed).connected((20, 20), (200, 200)));
+    let walk = cnrrt_dataset::walk_channel(&big, &s, &g);
+    let pooled: Vec<f32> = frame.to_map(
+        &frame
+            .to_frame_max(&walk)
+            .iter()
+            .map(|&q| f32::from(q) / 255.0)
+            .collect::<Vec<_>>(),
+    );
+    let got = p.predict(&big, &s, &g).unwrap();
+    assert_eq!(got.probabilities(MaskKind::Waypoint), &pooled[..]);
+    assert!(got.probabilities(MaskKind::Waypoint)[400 * 448 + 400] > 0.9);
 }

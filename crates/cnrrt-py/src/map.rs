@@ -91,9 +91,13 @@ fn plan_detached(
         let predictor = guidance.model.predictor(guidance.frame)?;
         map.plan(planner, query, Guidance::Model(&predictor), &options)?
     };
-    // Freed here, without the GIL: the result keeps the path and the region only.
+    // Freed here, without the GIL: the result keeps the path and the region only. A
+    // practical plan's cost trace holds one number per iteration (up to 256 KB on a large map).
     plan.prediction = None;
     plan.partition = None;
+    plan.config = None;
+    plan.solution.cost_trace = Vec::new();
+    plan.solution.tree = Vec::new();
     Ok((plan, started.elapsed()))
 }
 
@@ -175,21 +179,33 @@ impl Map {
         Labels::new(py, raw)
     }
 
-    /// The dataset's input encoding of `query`, `(3, H, W)` float32.
-    fn encoding<'py>(&self, py: Python<'py>, query: Query) -> PyResult<Bound<'py, PyArray3<f32>>> {
+    /// The dataset's input encoding of `query`, `(3, H, W)` float32, or `(4, H, W)` with the
+    /// walk channel.
+    fn encoding<'py>(
+        &self,
+        py: Python<'py>,
+        query: Query,
+        walk: bool,
+    ) -> PyResult<Bound<'py, PyArray3<f32>>> {
         let map = &self.inner;
         let x = py
             .detach(|| -> Result<Vec<f32>, PlanError> {
                 let problem = map.problem(&query)?;
-                Ok(cnrrt_dataset::encode_input(
-                    map.planning(),
-                    &problem.start,
-                    &problem.goal,
-                ))
+                let encode = if walk {
+                    cnrrt_dataset::encode_input_with_walk
+                } else {
+                    cnrrt_dataset::encode_input
+                };
+                Ok(encode(map.planning(), &problem.start, &problem.goal))
             })
             .or_raise()?;
         let grid = map.planning();
-        PyArray1::from_vec(py, x).reshape([3, grid.height(), grid.width()])
+        let channels = if walk {
+            cnrrt_dataset::WALK_CHANNELS
+        } else {
+            cnrrt_dataset::CHANNELS
+        };
+        PyArray1::from_vec(py, x).reshape([channels, grid.height(), grid.width()])
     }
 }
 
@@ -424,14 +440,18 @@ impl Map {
 
     /// The network input for the query, as the dataset and the predictor encode it:
     /// ``(3, H, W)`` float32 — 1 where the planning grid is free, 1 where it is occupied, 1
-    /// within 3 cells of the start or the goal. Raises ``PlanError`` for a bad query.
+    /// within 3 cells of the start or the goal. With ``walk=True``, ``(4, H, W)``: channel 3
+    /// is the walk channel (docs/dataset.md), what a four-channel model reads and
+    /// ``walks.npy`` stores as bytes. Raises ``PlanError`` for a bad query.
+    #[pyo3(signature = (start, goal, walk = false))]
     fn encode<'py>(
         &self,
         py: Python<'py>,
         start: &Bound<'_, PyAny>,
         goal: &Bound<'_, PyAny>,
+        walk: bool,
     ) -> PyResult<Bound<'py, PyArray3<f32>>> {
-        self.encoding(py, query(start, goal)?)
+        self.encoding(py, query(start, goal)?, walk)
     }
 
     fn __repr__(&self) -> String {
@@ -552,17 +572,19 @@ pub fn lta_star(
     one_call_map(py, map, margin, "lta_star")?.labels(py, query)
 }
 
-/// The dataset's input encoding of one sample, ``(3, H, W)`` float32, on a map given as a
-/// path or an array prepared with ``margin``: ``Map(map, margin).encode(start, goal)``.
+/// The dataset's input encoding of one sample, ``(3, H, W)`` float32 (``(4, H, W)`` with
+/// ``walk=True``), on a map given as a path or an array prepared with ``margin``:
+/// ``Map(map, margin).encode(start, goal, walk)``.
 #[pyfunction]
-#[pyo3(signature = (map, start, goal, margin = cnrrt::grid::DEFAULT_MARGIN))]
+#[pyo3(signature = (map, start, goal, margin = cnrrt::grid::DEFAULT_MARGIN, walk = false))]
 pub fn encode<'py>(
     py: Python<'py>,
     map: &Bound<'_, PyAny>,
     start: &Bound<'_, PyAny>,
     goal: &Bound<'_, PyAny>,
     margin: f64,
+    walk: bool,
 ) -> PyResult<Bound<'py, PyArray3<f32>>> {
     let query = query(start, goal)?;
-    one_call_map(py, map, margin, "encode")?.encoding(py, query)
+    one_call_map(py, map, margin, "encode")?.encoding(py, query, walk)
 }

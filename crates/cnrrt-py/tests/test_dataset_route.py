@@ -52,7 +52,7 @@ def reader(dataset):
         for k in ("cnrrt_train.data", "cnrrt_train"):
             sys.modules.pop(k, None)
         data = importlib.import_module("cnrrt_train.data")
-        yield data.Dataset(dataset)
+        yield data.Dataset(dataset), data.Dataset(dataset, channels=4)
     finally:
         sys.path.remove(str(training))
         for k, v in saved.items():
@@ -73,11 +73,13 @@ def test_the_dataset_has_what_docs_dataset_md_says(dataset):
 
 
 def test_encode_and_lta_star_reproduce_every_sample(dataset, reader):
+    reader, walk_reader = reader
     maps = np.load(dataset / "maps.npy")
     samples = np.load(dataset / "samples.npy")
     waypoints_packed = np.load(dataset / "waypoints.npy")
     paths_packed = np.load(dataset / "paths.npy")
     check = np.load(dataset / "encoding_check.npy")
+    walks = np.load(dataset / "walks.npy")
     index = json.loads((dataset / "index.json").read_text())
     h, w = maps.shape[1:]
     assert len(reader.samples) == len(samples) > 0
@@ -106,6 +108,12 @@ def test_encode_and_lta_star_reproduce_every_sample(dataset, reader):
         m = prepared[map_index]
         np.testing.assert_array_equal(m.planning, planning)
         np.testing.assert_array_equal(m.encode(start, goal), x)
+        # The walk encoding: the same three channels, then walks.npy's bytes / 255.
+        xw = m.encode(start, goal, walk=True)
+        assert xw.shape == (4, h, w) and xw.dtype == np.float32
+        np.testing.assert_array_equal(xw[:3], x)
+        np.testing.assert_array_equal(xw[3], walks[i].astype(np.float32) / np.float32(255), err_msg=f"sample {i}: walk")
+        np.testing.assert_array_equal(xw, walk_reader.encode(i), err_msg=f"sample {i}: the reader's walk encoding")
         again = m.lta_star(start, goal)
         assert again.length == pytest.approx(labels.length, rel=1e-12)
     assert index["margin"] == 2.0
