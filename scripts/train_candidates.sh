@@ -7,7 +7,8 @@
 #   Berlin_0_1024 alone; generated here when the folder is missing), exported at offset 0;
 # - the shipped network at the operating point of recall 0.95 on the validation split,
 #   exported from the committed checkpoint;
-# - the two models the shipped one replaces, from git history (commits 3ef520f and 64cf11b).
+# - the three models the shipped one replaces, from git history (commits 3ef520f, 64cf11b and
+#   714fcea: the first, the second and the third, the last without the walk channel).
 set -euo pipefail
 data="${1:-target/dataset-berlin-1024}"
 py=.venv/bin/python
@@ -25,10 +26,11 @@ done
 # The shipped network's own dataset (docs/dataset.md's command) for its operating point.
 dataset_three_scales target/dataset
 epochs=$($py -c "import json; print(json.load(open('fixtures/models/guidance.json'))['training']['epochs'])")
-$py training/train.py --data target/dataset --out target/candidates/v3-recall-0.95 \
+$py training/train.py --data target/dataset --out target/candidates/v4-recall-0.95 \
     --resume fixtures/models/checkpoint.pt --epochs "$epochs" --recall-target 0.95
-cp target/candidates/v3-recall-0.95/guidance.onnx target/models/v3-recall-0.95.onnx
+cp target/candidates/v4-recall-0.95/guidance.onnx target/models/v4-recall-0.95.onnx
 git show 3ef520f:fixtures/models/guidance.onnx > target/models/first-model.onnx
 git show 64cf11b:fixtures/models/guidance.onnx > target/models/second-model.onnx
-target/release/cnrrt-bench guidance --models fixtures/models/guidance.onnx,target/models/v3-recall-0.95.onnx,target/models/second-model.onnx,target/models/v2-2-epochs.onnx,target/models/unet-8-s4-2-epochs.onnx,target/models/first-model.onnx \
+git show 714fcea:fixtures/models/guidance.onnx > target/models/third-model.onnx
+target/release/cnrrt-bench guidance --models fixtures/models/guidance.onnx,target/models/v4-recall-0.95.onnx,target/models/third-model.onnx,target/models/second-model.onnx,target/models/v2-2-epochs.onnx,target/models/unet-8-s4-2-epochs.onnx,target/models/first-model.onnx \
     --seeds 5 --collection eval --frames squash,native:512,native:1024,auto --processes 7

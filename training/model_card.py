@@ -102,7 +102,7 @@ def main():
         )
     else:
         # The shifted export of scripts/train_candidates.sh, when it has run here.
-        shifted_file = ROOT / "target/candidates/v3-recall-0.95/guidance.json"
+        shifted_file = ROOT / "target/candidates/v4-recall-0.95/guidance.json"
         shifted = ""
         if shifted_file.exists():
             sop = json.loads(shifted_file.read_text())["operating_point"]
@@ -122,6 +122,21 @@ def main():
         if infer is not None and load is not None
         else "- Inference speed: run `cargo bench -p cnrrt-predict --bench predict`, then this script.\n"
     )
+    walk = card.get("in_channels", 3) == 4
+    walk_flag = " --walk-channel" if walk else ""
+    walk_median = median_ms("walk_channel_224")
+    walk_ms = f"{walk_median:.2f} ms, criterion `walk_channel_224`" if walk_median else "see `walk_channel_224`"
+    encoding = "`cnrrt_dataset::encode_input_with_walk`" if walk else "`cnrrt_dataset::encode_input`"
+    walk_note = (
+        " The walk channel says how little a 4-connected walk from the start to the goal must\n"
+        "  detour to pass through each cell (docs/dataset.md): the global route through a maze, which a\n"
+        f"  network of this size cannot see across, comes from two breadth-first searches ({walk_ms}\n"
+        "  at 224², inside the inference time). The planners are unchanged: the paper profile's algorithm\n"
+        "  and parameters are the paper's, and only the network reads more than the paper's did\n"
+        "  (docs/decisions.md, \"The walk channel\")."
+        if walk
+        else ""
+    )
     text = f"""# Model card: `fixtures/models/{card['model']}`
 
 Regenerate this card: `python3 training/model_card.py` (reads `fixtures/models/guidance.json`,
@@ -131,8 +146,8 @@ which the training command writes, `docs/results/guidance.md`, which
 
 ## What it is
 - {card['architecture']}; {card['parameters']:,} parameters; {size_mb:.1f} MB.
-- Input: {card['input']} — the encoding of `cnrrt_dataset::encode_input`, built on the
-  *planning* grid (inflated by the margin). Height and width are free in the file: the network
+- Input: {card['input']} — the encoding of {encoding}, built on the
+  *planning* grid (inflated by the margin).{walk_note} Height and width are free in the file: the network
   is fully convolutional, so the predictor can run it on frames other than 224 × 224
   (`cnrrt_predict::FramePolicy`, below).
 - Output: `1×2×H×W` probabilities (a sigmoid is part of the graph). Channel 0: waypoint
@@ -170,7 +185,7 @@ which the training command writes, `docs/results/guidance.md`, which
   the command that wrote each dataset (the parts before the three-scale city crops read its
   earlier command's data).
 - To continue training: `.venv/bin/python training/train.py --data target/dataset --out
-  fixtures/models --resume fixtures/models/checkpoint.pt --epochs N{corner_flag}` (N = the total epochs
+  fixtures/models --resume fixtures/models/checkpoint.pt --epochs N{corner_flag}{walk_flag}` (N = the total epochs
   wanted). The committed `fixtures/models/checkpoint.pt` holds the weights, Adam's state, the
   random state and the history, so the continued run is the run a longer schedule would have
   made; `--max-minutes M` ends a part after the first epoch past M minutes.

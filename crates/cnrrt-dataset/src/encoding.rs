@@ -1,7 +1,7 @@
 //! The one input encoding and the two label masks, shared by the dataset, the Python
 //! training code (`training/`) and the Rust predictor.
 use cnrrt_core::Point;
-use cnrrt_grid::{OccupancyGrid, segment_cells, step_field};
+use cnrrt_grid::{OccupancyGrid, UNREACHED, grid_step_field, segment_cells};
 
 /// Input channels.
 pub const CHANNELS: usize = 3;
@@ -80,25 +80,31 @@ pub fn walk_channel(grid: &OccupancyGrid, start: &Point, goal: &Point) -> Vec<u8
     let (Some(s), Some(g)) = (grid.cell_of(start), grid.cell_of(goal)) else {
         return vec![0; n];
     };
-    let (from_start, from_goal) = (step_field(grid, s), step_field(grid, g));
-    // u32::MAX marks a cell a walk does not reach; the sum of two reached counts fits. An
-    // occupied start or goal begins its own walk but is 0 like every occupied cell.
-    let cells = grid.cells();
-    let through = |i: usize| match (from_start[i], from_goal[i]) {
-        (u32::MAX, _) | (_, u32::MAX) => None,
-        _ if cells[i] => None,
-        (a, b) => Some(a + b),
-    };
-    let Some(best) = (0..n).filter_map(through).min() else {
+    let (from_start, from_goal) = (grid_step_field(grid, s), grid_step_field(grid, g));
+    // The sum of two reached counts fits below UNREACHED. An occupied start or goal begins
+    // its own walk but is 0 like every occupied cell.
+    let mut through = from_start;
+    for ((t, &b), &occupied) in through.iter_mut().zip(&from_goal).zip(grid.cells()) {
+        *t = if *t == UNREACHED || b == UNREACHED || occupied {
+            UNREACHED
+        } else {
+            *t + b
+        };
+    }
+    let best = through.iter().copied().min().unwrap_or(UNREACHED);
+    if best == UNREACHED {
         return vec![0; n];
-    };
-    (0..n)
-        .map(|i| {
-            through(i).map_or(0, |t| {
+    }
+    through
+        .into_iter()
+        .map(|t| {
+            if t == UNREACHED {
+                0
+            } else {
                 let d = WALK_SCALE + (t - best);
                 // Integer rounding, so every platform writes the same bytes.
                 ((255 * WALK_SCALE + d / 2) / d) as u8
-            })
+            }
         })
         .collect()
 }

@@ -40,5 +40,5 @@ pub use error::{GridError, MapError, MapErrorKind};
 pub use grid::{MAX_CELLS, OccupancyGrid};
 pub use inflate::{DEFAULT_MARGIN, inflate, squared_distance_transform};
 pub use mask::Mask;
-pub use reach::{Regions, grid_step_field, grid_steps, step_field};
+pub use reach::{Regions, UNREACHED, grid_step_field, grid_steps};
 pub use segment::segment_cells;

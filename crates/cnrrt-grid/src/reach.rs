@@ -180,32 +180,25 @@ pub fn grid_steps(grid: &OccupancyGrid, from: (usize, usize), to: (usize, usize)
     }
 }
 
+/// The count [`grid_step_field`] gives a cell that no walk reaches.
+pub const UNREACHED: u32 = u32::MAX;
+
 /// The fewest edge-to-edge steps through free cells from cell `from` (`(row, col)`) to every
-/// cell, row-major; `None` for the cells no such walk reaches (occupied ones included).
+/// cell, row-major; [`UNREACHED`] for the cells no such walk reaches (occupied ones included).
 ///
 /// A breadth-first search over the 4-connected free cells, the rule of [`Regions`]: linear
 /// time and memory. `from` itself is the walk's first cell even when it is occupied, so a
-/// start that a coarser copy of the map covers (the model's squashed frame) still spreads into
-/// the free cells beside it; outside the map, nothing is reached.
+/// start that a coarser copy of the map covers still spreads into the free cells beside it;
+/// outside the map, nothing is reached.
 ///
 /// ```
-/// use cnrrt_grid::{OccupancyGrid, grid_step_field};
+/// use cnrrt_grid::{OccupancyGrid, UNREACHED, grid_step_field};
 /// let g = OccupancyGrid::from_ascii("....\n###.\n....").unwrap();
 /// let steps = grid_step_field(&g, (0, 0));
-/// assert_eq!(steps[2 * 4], Some(8)); // round the wall's gap, as grid_steps finds
-/// assert_eq!(steps[4], None); // occupied
+/// assert_eq!(steps[2 * 4], 8); // round the wall's gap, as grid_steps finds
+/// assert_eq!(steps[4], UNREACHED); // occupied
 /// ```
-pub fn grid_step_field(grid: &OccupancyGrid, from: (usize, usize)) -> Vec<Option<u32>> {
-    step_field(grid, from)
-        .into_iter()
-        .map(|s| (s != NONE).then_some(s))
-        .collect()
-}
-
-/// [`grid_step_field`] with `u32::MAX` for the cells not reached: the form the walk channel
-/// reads, without an `Option` per cell.
-#[doc(hidden)]
-pub fn step_field(grid: &OccupancyGrid, from: (usize, usize)) -> Vec<u32> {
+pub fn grid_step_field(grid: &OccupancyGrid, from: (usize, usize)) -> Vec<u32> {
     let (w, h) = (grid.width(), grid.height());
     let cells = grid.cells();
     let mut steps = vec![NONE; w * h];

@@ -1,7 +1,7 @@
 //! `Regions` against a search that uses the segment rule itself: moves to any cell within
 //! two rows and columns whose straight segment is valid.
 use cnrrt_core::Validity;
-use cnrrt_grid::{OccupancyGrid, Regions, grid_step_field, grid_steps};
+use cnrrt_grid::{OccupancyGrid, Regions, UNREACHED, grid_step_field, grid_steps};
 use proptest::prelude::*;
 
 fn reachable_by_segments(g: &OccupancyGrid, from: (usize, usize)) -> Vec<bool> {
@@ -153,12 +153,13 @@ proptest! {
         for r in 0..h {
             for c in 0..w {
                 let i = r * w + c;
-                prop_assert_eq!(field[i].map(|s| s as usize), reference[i], "to {:?}", (r, c));
+                let got = (field[i] != UNREACHED).then_some(field[i] as usize);
+                prop_assert_eq!(got, reference[i], "to {:?}", (r, c));
                 if free(from) {
-                    prop_assert_eq!(field[i].map(|s| s as usize), grid_steps(&g, from, (r, c)));
+                    prop_assert_eq!(got, grid_steps(&g, from, (r, c)));
                 }
             }
         }
-        prop_assert!(grid_step_field(&g, (h, 0)).iter().all(Option::is_none));
+        prop_assert!(grid_step_field(&g, (h, 0)).iter().all(|&s| s == UNREACHED));
     }
 }

@@ -288,11 +288,13 @@ impl ModelFrame {
     /// ```
     pub fn to_frame_max(&self, channel: &[u8]) -> Vec<u8> {
         let mut out = vec![0u8; self.frame_width * self.frame_height];
-        for r in 0..self.height {
-            for c in 0..self.width {
-                let (mr, mc) = self.model_cell(r, c);
-                let cell = &mut out[mr * self.frame_width + mc];
-                *cell = (*cell).max(channel[r * self.width + c]);
+        // The frame cell of a map cell is separable: one column lookup for every row.
+        let columns: Vec<usize> = (0..self.width).map(|c| self.model_cell(0, c).1).collect();
+        for (r, row) in channel.chunks_exact(self.width).enumerate() {
+            let frame_row = self.model_cell(r, 0).0 * self.frame_width;
+            let out_row = &mut out[frame_row..frame_row + self.frame_width];
+            for (&v, &mc) in row.iter().zip(&columns) {
+                out_row[mc] = out_row[mc].max(v);
             }
         }
         out
