@@ -13,12 +13,12 @@ dataset_three_scales target/dataset
 [ -f target/dataset/walks.npy ] || { rm -f target/dataset/index.json; dataset_three_scales target/dataset; }
 mkdir -p target/candidates/walk-22 target/models
 git show 714fcea:fixtures/models/checkpoint.pt > target/candidates/third-model.pt
-git show 714fcea:fixtures/models/guidance.onnx > target/models/third-model.onnx
+git show 714fcea:fixtures/models/guidance.onnx > target/models/three-channel.onnx
 $py training/train.py --data target/dataset --out target/candidates/walk-22 \
     --resume target/candidates/third-model.pt --walk-channel --epochs 22 --corner-weight 1 \
     | tee target/candidates/walk-22/train.log
-target/release/cnrrt-bench guidance --models target/candidates/walk-22/guidance.onnx,target/models/third-model.onnx \
-    --seeds 5 --collection tune --frames squash,auto --processes 2 --out docs/results/walk-channel
+target/release/cnrrt-bench guidance --models target/candidates/walk-22/guidance.onnx,target/models/three-channel.onnx \
+    --seeds 5 --collection tune --frames squash --processes 2 --out docs/results/walk-channel
 $py - <<'PY'
 import json
 print("| model | val. recall | predicted corners (precision) | val. IoU waypoint / path | test recall |")
