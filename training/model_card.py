@@ -108,12 +108,22 @@ def main():
             sop = json.loads(shifted_file.read_text())["operating_point"]
             shifted = (f" ({sop['validation']['waypoint_recall']:.2f} on the validation split at "
                        f"{sop['waypoint_logit_offset']:+.2f})")
+        negative = shifted_file.exists() and sop["waypoint_logit_offset"] < 0
         operating_point = (
             "the network's own probabilities at threshold 0.5 (no logit shift, `train.py "
-            f"--recall-target 0`). Shifting the waypoint logits buys recall{shifted} but costs "
-            "the paper profile's Convex-Neural RRT* success; the choice was made on the tuning "
-            "collection (docs/decisions.md, \"City crops at three scales\"; the shifted model "
-            "is a row of the candidate table)."
+            f"--recall-target 0`). "
+            + (
+                f"It already covers more than 95 % of the validation split's waypoints: the "
+                f"export calibrated to 0.95{shifted} lowers the threshold's reach, and is a row "
+                "of the candidate table. Shifting for higher recall cost the earlier networks "
+                "paper-profile success on the tuning collection (docs/decisions.md, \"City crops "
+                "at three scales\")."
+                if negative
+                else f"Shifting the waypoint logits buys recall{shifted} but costs the paper "
+                "profile's Convex-Neural RRT* success; the choice was made on the tuning "
+                "collection (docs/decisions.md, \"City crops at three scales\"; the shifted model "
+                "is a row of the candidate table)."
+            )
         )
     speed = (
         f"- Inference on one 224×224 map, one core (tract 0.23, criterion median of "
