@@ -134,7 +134,8 @@ fn noise_is_seeded_and_deleting_everything_leaves_a_working_planner() {
     }
     // With every predicted corner deleted the sampler falls back to the other sets: a valid
     // path or a clean failure, and the rescue (uniform samples after 100 idle iterations)
-    // then finds a path.
+    // then finds a path, given the budget a uniform sampler needs on a hard map (1 000
+    // iterations leave uniform RRT* at about half of them, docs/results/neural-quality.md).
     let none = PlanOptions {
         noise: Noise::Delete { fraction: 1.0 },
         ..PlanOptions::paper(4)
@@ -150,6 +151,10 @@ fn noise_is_seeded_and_deleting_everything_leaves_a_working_planner() {
             rescue_after: Some(100),
             rescue_share: 0.6,
             ..cnrrt::SamplerOptions::default()
+        }),
+        config: Some(cnrrt::core::RrtStarConfig {
+            max_iterations: 20_000,
+            ..cnrrt::core::RrtStarConfig::paper_convex_neural()
         }),
         ..none.clone()
     };

@@ -264,9 +264,10 @@ impl Predictor {
     /// encoding ([`cnrrt_dataset::encode_input_with_walk`]); chosen from the file's input.
     ///
     /// ```no_run
-    /// use cnrrt_predict::{INPUT_CHANNELS, Predictor};
+    /// use cnrrt_predict::{Predictor, WALK_INPUT_CHANNELS};
+    /// // The shipped model reads the walk channel.
     /// let predictor = Predictor::load("fixtures/models/guidance.onnx")?;
-    /// assert_eq!(predictor.input_channels(), INPUT_CHANNELS);
+    /// assert_eq!(predictor.input_channels(), WALK_INPUT_CHANNELS);
     /// # Ok::<(), Box<dyn std::error::Error>>(())
     /// ```
     pub fn input_channels(&self) -> usize {
