@@ -163,6 +163,22 @@ fn files_are_valid_npy_with_the_documented_shapes() {
         let size = if descr == "|u1" { 1 } else { 4 };
         assert_eq!(bytes.len(), 10 + len + count * size, "{file}");
     }
+    // walks.npy holds each sample's walk channel, in sample order.
+    let bytes = std::fs::read(dir.join("walks.npy")).unwrap();
+    let len = u16::from_le_bytes([bytes[8], bytes[9]]) as usize;
+    let n = 224 * 224;
+    for (i, s) in data.samples.iter().enumerate() {
+        let q = walk_channel(&data.maps[s.map].planning, &s.start, &s.goal);
+        assert_eq!(
+            &bytes[10 + len + i * n..10 + len + (i + 1) * n],
+            &q[..],
+            "sample {i}"
+        );
+        assert!(
+            q.contains(&255),
+            "sample {i}: LTA* joined it, so a walk exists"
+        );
+    }
     let index: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("index.json")).unwrap()).unwrap();
     assert_eq!(index["samples"], 6);
@@ -314,34 +330,4 @@ fn walk_channel_is_zero_without_a_walk_and_off_the_map() {
     );
     assert_eq!(&x[36..40], &[1.0; 4]); // the top row is the shortest walk
     assert_eq!(&x[40..], &[0.0; 8]);
-}
-
-/// `walks.npy` holds each sample's walk channel, in sample order.
-#[test]
-fn walks_file_holds_each_samples_walk_channel() {
-    let data = build(
-        &DatasetOptions {
-            maps: 2,
-            pairs_per_map: 2,
-            ..DatasetOptions::default()
-        },
-        |_| {},
-    )
-    .unwrap();
-    let dir = std::env::temp_dir().join(format!("cnrrt-walks-{}", std::process::id()));
-    write(&data, &dir).unwrap();
-    let bytes = std::fs::read(dir.join("walks.npy")).unwrap();
-    let len = u16::from_le_bytes([bytes[8], bytes[9]]) as usize;
-    let body = &bytes[10 + len..];
-    let n = 224 * 224;
-    assert_eq!(body.len(), data.samples.len() * n);
-    for (i, s) in data.samples.iter().enumerate() {
-        let q = walk_channel(&data.maps[s.map].planning, &s.start, &s.goal);
-        assert_eq!(&body[i * n..(i + 1) * n], &q[..], "sample {i}");
-        assert!(
-            q.contains(&255),
-            "sample {i}: LTA* joined it, so a walk exists"
-        );
-    }
-    std::fs::remove_dir_all(&dir).ok();
 }

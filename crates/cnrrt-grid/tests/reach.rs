@@ -52,7 +52,8 @@ proptest! {
 }
 
 /// Fewest 4-connected steps by relaxing every free cell until nothing changes (Bellman–Ford),
-/// an independent reference for the breadth-first `grid_steps`.
+/// an independent reference for the breadth-first `grid_steps` and `grid_step_field`. Walks
+/// begin at `from` even when it is occupied (the field's rule); they pass only free cells.
 fn steps_by_relaxation(g: &OccupancyGrid, from: (usize, usize)) -> Vec<Option<usize>> {
     let (w, h) = (g.width(), g.height());
     let free = |r: usize, c: usize| g.get(r, c) == Some(false);
@@ -73,7 +74,7 @@ fn steps_by_relaxation(g: &OccupancyGrid, from: (usize, usize)) -> Vec<Option<us
                 ];
                 let best = around
                     .iter()
-                    .filter(|&&(rr, cc)| rr < h && cc < w && free(rr, cc))
+                    .filter(|&&(rr, cc)| rr < h && cc < w && (free(rr, cc) || (rr, cc) == from))
                     .filter_map(|&(rr, cc)| d[rr * w + cc])
                     .min();
                 if let Some(b) = best
@@ -93,7 +94,7 @@ fn steps_by_relaxation(g: &OccupancyGrid, from: (usize, usize)) -> Vec<Option<us
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(200))]
     #[test]
-    fn grid_steps_equal_relaxation_and_agree_with_regions(
+    fn grid_steps_and_the_step_field_equal_relaxation_and_agree_with_regions(
         (w, h) in (1usize..16, 1usize..16),
         bits in proptest::collection::vec(proptest::bool::weighted(0.35), 16 * 16),
         from in (0usize..16, 0usize..16),
@@ -101,13 +102,19 @@ proptest! {
         let g = OccupancyGrid::from_cells(w, h, bits[..w * h].to_vec()).unwrap();
         let from = (from.0 % h, from.1 % w);
         let regions = Regions::new(&g);
+        let walks = steps_by_relaxation(&g, from);
+        // grid_steps needs a free start; the field starts from any cell.
         let reference = if g.get(from.0, from.1) == Some(false) {
-            steps_by_relaxation(&g, from)
+            walks.clone()
         } else {
             vec![None; w * h]
         };
+        let field = grid_step_field(&g, from);
         for r in 0..h {
             for c in 0..w {
+                let i = r * w + c;
+                let counted = (field[i] != UNREACHED).then_some(field[i] as usize);
+                prop_assert_eq!(counted, walks[i], "field to {:?}", (r, c));
                 let steps = grid_steps(&g, from, (r, c));
                 prop_assert_eq!(steps, reference[r * w + c], "to {:?}", (r, c));
                 prop_assert_eq!(steps.is_some(), regions.connected(from, (r, c)));
@@ -117,49 +124,6 @@ proptest! {
             }
         }
         prop_assert_eq!(grid_steps(&g, from, (h, 0)), None);
-    }
-}
-
-proptest! {
-    #![proptest_config(ProptestConfig::with_cases(200))]
-    /// The breadth-first field against the relaxation, from a free cell and from an occupied
-    /// one (whose walks start with a step into a free neighbour), and against `grid_steps`.
-    #[test]
-    fn grid_step_field_equals_relaxation(
-        (w, h) in (1usize..16, 1usize..16),
-        bits in proptest::collection::vec(proptest::bool::weighted(0.35), 16 * 16),
-        from in (0usize..16, 0usize..16),
-    ) {
-        let g = OccupancyGrid::from_cells(w, h, bits[..w * h].to_vec()).unwrap();
-        let from = (from.0 % h, from.1 % w);
-        let field = grid_step_field(&g, from);
-        let free = |(r, c): (usize, usize)| g.get(r, c) == Some(false);
-        let reference: Vec<Option<usize>> = if free(from) {
-            steps_by_relaxation(&g, from)
-        } else {
-            let (r, c) = from;
-            let around = [(r.wrapping_sub(1), c), (r + 1, c), (r, c.wrapping_sub(1)), (r, c + 1)];
-            let mut best: Vec<Option<usize>> = vec![None; w * h];
-            for n in around.into_iter().filter(|&(rr, cc)| rr < h && cc < w && free((rr, cc))) {
-                for (b, d) in best.iter_mut().zip(steps_by_relaxation(&g, n)) {
-                    if let Some(d) = d && b.is_none_or(|x| d + 1 < x) {
-                        *b = Some(d + 1);
-                    }
-                }
-            }
-            best[r * w + c] = Some(0);
-            best
-        };
-        for r in 0..h {
-            for c in 0..w {
-                let i = r * w + c;
-                let got = (field[i] != UNREACHED).then_some(field[i] as usize);
-                prop_assert_eq!(got, reference[i], "to {:?}", (r, c));
-                if free(from) {
-                    prop_assert_eq!(got, grid_steps(&g, from, (r, c)));
-                }
-            }
-        }
         prop_assert!(grid_step_field(&g, (h, 0)).iter().all(|&s| s == UNREACHED));
     }
 }
