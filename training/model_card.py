@@ -76,8 +76,15 @@ def main():
             part["command"] = "(the 2-epoch candidate run of scripts/train_candidates.sh; its checkpoint predates the record of commands)"
     parts = t.get("parts") or [{"command": card["command"], "first_epoch": 1, "last_epoch": t["epochs"], "seconds": t["seconds"]}]
     parts_text = "\n".join(
-        f"  {i + 1}. epochs {p['first_epoch']}–{p['last_epoch']}, {p['seconds'] / 60:.1f} min: `{p['command']}`"
+        f"  {i + 1}. epochs {p['first_epoch']}–{p['last_epoch']}, {p['seconds'] / 60:.1f} min, "
+        f"learning rate {p.get('lr', 1e-3):g}: `{p['command']}`"
         for i, p in enumerate(parts)
+    )
+    # Parts before the rate was recorded ran at the default, 10⁻³ (the paper's).
+    rates = sorted({p.get("lr", 1e-3) for p in parts}, reverse=True)
+    rate_text = (
+        f"learning rate {rates[0]:g} (the paper's)" if len(rates) == 1
+        else f"learning rate {rates[0]:g} (the paper's), lowered to {', '.join(f'{r:g}' for r in rates[1:])} for the last part(s) as listed above"
     )
     corner_term = (
         f"; the last part adds the corner term at weight {t['corner_weight']:g} (a class-balanced "
@@ -199,7 +206,7 @@ which the training command writes, `docs/results/guidance.md`, which
   wanted). The committed `fixtures/models/checkpoint.pt` holds the weights, Adam's state, the
   random state and the history, so the continued run is the run a longer schedule would have
   made; `--max-minutes M` ends a part after the first epoch past M minutes.
-- Adam, learning rate {t['lr']} (the paper's), batch {t['batch']}, {t['epochs']} epochs in all, seed
+- Adam, {rate_text}, batch {t['batch']}, {t['epochs']} epochs in all, seed
   {t['seed']}, the 8 square symmetries as augmentation; loss = BCE with positive weights
   {', '.join(f'{w:.1f}' for w in t['pos_weight'])} (√(negatives/positives) per channel) + soft Dice{corner_term}.
 - float32 on {t['threads']} CPU threads ({'bfloat16 autocast' if t['bf16_autocast'] else 'no bfloat16: it is 7× slower on this CPU'}):
@@ -246,7 +253,7 @@ encoder; nothing pretrained can be downloaded here and training must fit two CPU
 | data | 4 000 maps, 40 000 samples | {d['maps']} maps, {d['samples']} samples ({d['train_samples']} for training), polygon maps and five other families |
 | epochs | 100 | {t['epochs']} |
 | batch | 128 | {t['batch']} |
-| optimiser | Adam, learning rate 10⁻³ | {t['optimizer']}, learning rate {t['lr']} |
+| optimiser | Adam, learning rate 10⁻³ | {t['optimizer']}, learning rate {', then '.join(f'{r:g}' for r in rates)} |
 | loss | cross-entropy with class-balancing weights | BCE with positive weights {', '.join(f'{w:.1f}' for w in t['pos_weight'])} (√(negatives/positives) per channel) + soft Dice |
 | encoder | ResNet50 pretrained on ImageNet, frozen; only the decoder trained | a small U-Net trained from scratch ({card['architecture']}, {card['parameters']:,} parameters) |
 | models | one U-Net per mask (224×224×1 output) | one U-Net with two output channels (waypoint and path regions) |

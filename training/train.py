@@ -16,6 +16,8 @@ The Rust parity test runs the ONNX file on the parity input and compares with ou
 Resuming: `--resume <out>/checkpoint.pt --epochs N` continues the same run (same architecture,
 data order and history) up to N epochs in all, so a longer schedule runs in several parts.
 `--max-minutes M` stops after the first epoch that ends past M minutes, checkpoint written.
+`--lr` applies to the resumed part too (Adam's moments carry over, its rate does not), so a
+schedule that lowers the rate for its last epochs is a last part with a smaller `--lr`.
 """
 
 import argparse
@@ -251,6 +253,10 @@ def main():
             print(f"widened the checkpoint's input to {in_channels} channels (new weights at zero)", flush=True)
         net.load_state_dict(resumed["net"])
         opt.load_state_dict(resumed["optimizer"])
+        # The optimiser's state carries the earlier part's rate; this part runs at --lr, so a
+        # schedule can lower the rate for its last epochs (each part records its rate).
+        for group in opt.param_groups:
+            group["lr"] = args.lr
         rng.bit_generator.state = resumed["rng"]
         torch.set_rng_state(resumed["torch_rng"])
         history, first_epoch = resumed["history"], resumed["epoch"] + 1
@@ -266,7 +272,8 @@ def main():
     started = time.time()
     step = 0
     args.out.mkdir(parents=True, exist_ok=True)
-    this_part = {"command": " ".join(["training/train.py"] + sys.argv[1:]), "first_epoch": first_epoch}
+    this_part = {"command": " ".join(["training/train.py"] + sys.argv[1:]), "first_epoch": first_epoch,
+                 "lr": args.lr}
     for epoch in range(first_epoch, args.epochs + 1):
         order = rng.permutation(train_idx)
         t0, running = time.time(), 0.0

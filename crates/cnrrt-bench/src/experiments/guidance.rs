@@ -48,6 +48,11 @@ pub struct GuidanceArgs {
     /// Output folder for guidance.md and guidance.json.
     #[arg(long, default_value = "docs/results")]
     pub out: PathBuf,
+    /// The script that makes the models and runs this comparison, named beside the command
+    /// in the output (default: `scripts/train_candidates.sh` for `eval`,
+    /// `scripts/three_scales.sh` for `tune`).
+    #[arg(long)]
+    pub made_by: Option<String>,
 }
 
 /// What one fresh process measured: load, then two inferences on the same map.
@@ -241,6 +246,37 @@ fn outcome(
     (success, ratio)
 }
 
+/// The paired success gap of `model` over `label` for the runs of variant `variant` in the
+/// sets `keep` accepts: each model run is matched with the label run of the same problem and
+/// seed. Returns the gap (a share, model minus label), the half-width of its normal 95 %
+/// interval (1.96 standard errors of the mean paired difference) and the number of pairs.
+fn paired_gap(
+    model: &ReliabilityResult,
+    label: &ReliabilityResult,
+    variant: &str,
+    keep: impl Fn(&str) -> bool,
+) -> (f64, f64, usize) {
+    let differences: Vec<f64> = model
+        .runs
+        .iter()
+        .filter(|r| r.variant == variant && keep(&r.set))
+        .filter_map(|m| {
+            label
+                .runs
+                .iter()
+                .find(|l| l.variant == variant && l.problem == m.problem && l.seed == m.seed)
+                .map(|l| f64::from(u8::from(m.success)) - f64::from(u8::from(l.success)))
+        })
+        .collect();
+    let n = differences.len();
+    if n == 0 {
+        return (0.0, 0.0, 0);
+    }
+    let mean = differences.iter().sum::<f64>() / n as f64;
+    let variance = differences.iter().map(|d| (d - mean).powi(2)).sum::<f64>() / n as f64;
+    (mean, 1.96 * (variance / n as f64).sqrt(), n)
+}
+
 fn sets_of(problems: &[SetProblem]) -> Vec<String> {
     let mut sets: Vec<String> = Vec::new();
     for p in problems {
@@ -275,7 +311,7 @@ pub fn guidance(args: GuidanceArgs) -> Result<(), Failure> {
         .map(|m| m.display().to_string())
         .collect();
     let frames: Vec<String> = args.frames.iter().map(|f| f.to_string()).collect();
-    let command = format!(
+    let mut command = format!(
         "cargo run --release -p cnrrt-bench -- guidance --models {} --seeds {} --collection {} --frames {} --processes {}",
         models.join(","),
         args.seeds,
@@ -283,14 +319,22 @@ pub fn guidance(args: GuidanceArgs) -> Result<(), Failure> {
         frames.join(","),
         args.processes
     );
+    if let Some(script) = &args.made_by {
+        command.push_str(&format!(" --made-by {script}"));
+    }
     writeln!(
         md,
         "# Guidance models compared ({} collection)\n",
         args.collection
     )?;
-    let maker = match args.collection {
-        Collection::Eval => "`scripts/train_candidates.sh` makes the models under `target/models/`",
-        Collection::Tune => "`scripts/three_scales.sh` makes the models under `target/candidates/`",
+    let maker = match (&args.made_by, args.collection) {
+        (Some(script), _) => format!("`{script}` makes the models"),
+        (None, Collection::Eval) => {
+            "`scripts/train_candidates.sh` makes the models under `target/models/`".into()
+        }
+        (None, Collection::Tune) => {
+            "`scripts/three_scales.sh` makes the models under `target/candidates/`".into()
+        }
     };
     writeln!(md, "Regenerate: `{command}` ({maker} and runs this).\n")?;
     writeln!(md, "Machine: {}.\n", provenance())?;
@@ -408,11 +452,11 @@ pub fn guidance(args: GuidanceArgs) -> Result<(), Failure> {
     )?;
     writeln!(
         md,
-        "Convex-Neural RRT*'s success with the model's region and with the LTA* label as the region; the gap is the model's share of the failures.\n"
+        "Convex-Neural RRT*'s success with the model's region and with the LTA* label as the region; the gap is the model's share of the failures. Each model run is paired with the label run of the same problem and seed; ± is the half-width of the gap's 95 % interval (1.96 standard errors of the paired differences), so a gap inside it is not told apart from none by these runs.\n"
     )?;
     writeln!(
         md,
-        "| set | waypoint recall | paper: model | paper: label | paper gap (points) | practical: model | practical: label |\n|---|---|---|---|---|---|---|"
+        "| set | waypoint recall | paper: model | paper: label | paper gap (points) | ± (95 %) | pairs | practical: model | practical: label |\n|---|---|---|---|---|---|---|---|---|"
     )?;
     let model_result = &per_model[0];
     for set in &sets {
@@ -421,13 +465,16 @@ pub fn guidance(args: GuidanceArgs) -> Result<(), Failure> {
         let (pla, _) = outcome(&label, &label_of(Profile::Paper), here);
         let (qm, _) = outcome(model_result, &label_of(Profile::Practical), here);
         let (qla, _) = outcome(&label, &label_of(Profile::Practical), here);
+        let (gap, half_width, pairs) =
+            paired_gap(model_result, &label, &label_of(Profile::Paper), here);
         writeln!(
             md,
-            "| {set} | {} | {:.1}% | {:.1}% | {:+.1} | {:.1}% | {:.1}% |",
+            "| {set} | {} | {:.1}% | {:.1}% | {:+.1} | {:.1} | {pairs} | {:.1}% | {:.1}% |",
             fmt_value(recall_of(&model_result.coverage, |c| &c.set == set), 3),
             100.0 * pm,
             100.0 * pla,
-            100.0 * (pm - pla),
+            100.0 * gap,
+            100.0 * half_width,
             100.0 * qm,
             100.0 * qla,
         )?;
