@@ -7,7 +7,7 @@
 # minutes on 2 cores, one run at a time). The walk-channel model and its epoch-22 checkpoint
 # are `git show 13141e7:…`.
 set -euo pipefail
-py=.venv/bin/python
+py=${PY:-.venv/bin/python} # PY: a Python with training/requirements.lock installed
 cargo build --release -p cnrrt-bench -p cnrrt-cli
 source scripts/datasets.sh
 dataset_three_scales target/dataset
