@@ -100,6 +100,12 @@ def main():
     # Berlin_0_1024 alone (docs/dataset.md).
     city_files = d.get("cities") or ["Berlin_0_1024.map"]
     crops = ", ".join(f"`{c}`" for c in city_files)
+    threshold_text = (
+        f"0.5 after a waypoint logit shift of {op['waypoint_logit_offset']:+.3f} (validation recall "
+        f"{100 * op['recall_target']:.0f} %)"
+        if op.get("recall_target")
+        else "0.5 on the network's probabilities (a calibrated logit shift was measured, not shipped)"
+    )
     if op.get("recall_target"):
         operating_point = (
             f"the waypoint logits are shifted by **{op['waypoint_logit_offset']:+.3f}** inside the "
@@ -109,7 +115,7 @@ def main():
         )
     else:
         # The shifted export of scripts/train_candidates.sh, when it has run here.
-        shifted_file = ROOT / "target/candidates/v4-recall-0.95/guidance.json"
+        shifted_file = ROOT / "target/candidates/v5-recall-0.95/guidance.json"
         shifted = ""
         if shifted_file.exists():
             sop = json.loads(shifted_file.read_text())["operating_point"]
@@ -257,7 +263,7 @@ encoder; nothing pretrained can be downloaded here and training must fit two CPU
 | loss | cross-entropy with class-balancing weights | BCE with positive weights {', '.join(f'{w:.1f}' for w in t['pos_weight'])} (√(negatives/positives) per channel) + soft Dice |
 | encoder | ResNet50 pretrained on ImageNet, frozen; only the decoder trained | a small U-Net trained from scratch ({card['architecture']}, {card['parameters']:,} parameters) |
 | models | one U-Net per mask (224×224×1 output) | one U-Net with two output channels (waypoint and path regions) |
-| threshold | not stated | 0.5 on the network's probabilities (a calibrated logit shift was measured, not shipped) |
+| threshold | not stated | {threshold_text} |
 
 ## Speed
 {speed}- In the harness (docs/results/guidance.md): the first row of the candidate table.
