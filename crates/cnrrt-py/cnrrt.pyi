@@ -250,7 +250,8 @@ class PlanResult:
         """Whether a valid path was found."""
     @property
     def path(self) -> npt.NDArray[np.float64]:
-        """The path, ``(N, 2)`` float64, ``x, y`` per row."""
+        """The path, ``(N, 2)`` float64, ``x, y`` per row (made on the first read and kept:
+        a caller that reads only ``success`` or ``length`` pays for no array)."""
     @property
     def length(self) -> float:
         """The path's length in cells (``inf`` without a path)."""

@@ -167,7 +167,7 @@ def overhead_part(calls: int) -> Tuple[str, Dict[str, float]]:
             table(["call", "wall (us)", "Rust time (us)", "overhead (us)", "overhead p90 (us)"], rows),
             f"Overhead = the call's wall time in Python minus the Rust-reported time of the same call "
             f"(`PlanResult.call_time`: the whole Rust call; `Labels.time`): argument conversion, releasing and "
-            f"re-acquiring the GIL, building the result and its NumPy arrays. Issue 18's target: <= 20 us; "
+            f"re-acquiring the GIL, building the result (its path array is made when first read). Issue 18's target: <= 20 us; "
             f"measured median {us(max(figures.values()))} us for the slower of the two.",
             "Cheap calls (each figure the mean of a batch of 1000 calls, median over "
             f"{max(1, calls // 1000)} batches; the lambda that makes the call is included):",
@@ -206,10 +206,14 @@ def fixtures_part(root: Path, repeats: int, profiles: Sequence[str], cli: Option
             call = lambda: m.plan(s["start"], s["goal"], planner, seed, profile=profile, model=model)  # noqa: E731
             call()  # warm-up
             walls, results = per_call(call, repeats)
+            # The same call reading `path` right after, since the array is made on first read.
+            read = lambda: (lambda r: (r, r.path)[0])(call())  # noqa: E731
+            walls_read, results_read = per_call(read, repeats)
             key = (s["density"], planner, profile if planner != "lta-star" else "-")
             d = by_density.setdefault(
-                key, {"wall": [], "rust": [], "call": [], "inference": [], "success": [], "cli": []}
+                key, {"wall": [], "rust": [], "call": [], "inference": [], "success": [], "cli": [], "read": []}
             )
+            d["read"] += [w - r.call_time for w, r in zip(walls_read, results_read)]
             d["wall"] += walls
             d["rust"] += [r.time for r in results]
             d["call"] += [r.call_time for r in results]
@@ -223,6 +227,7 @@ def fixtures_part(root: Path, repeats: int, profiles: Sequence[str], cli: Option
             ms(median(d["inference"])) if planner != "lta-star" else "-",
             ms(median(d["cli"])) if d["cli"] else "n/a",
             us(median([w - c for w, c in zip(d["wall"], d["call"])])),
+            us(median(d["read"])),
             f"{100 * statistics.mean(d['success']):.0f} %",
         ])  # fmt: skip
     return "\n\n".join(
@@ -232,12 +237,14 @@ def fixtures_part(root: Path, repeats: int, profiles: Sequence[str], cli: Option
             f"planner after one warm-up, seed {seed}; medians over the maps of each density)",
             table(
                 ["density", "planner", "profile", "Python wall (ms)", "Rust call (ms)", "of which the query (ms)",
-                 "of which inference (ms)", "`cnrrt batch` time_s (ms)", "overhead (us)", "success"],
+                 "of which inference (ms)", "`cnrrt batch` time_s (ms)", "overhead (us)",
+                 "overhead with `.path` read (us)", "success"],
                 rows,
             ),  # fmt: skip
             "Rust call = `PlanResult.call_time`, the whole Rust call (query check, options, model lookup, "
             "the plan, freeing the prediction); the query = `PlanResult.time`, what `cnrrt plan --json` reports "
-            "as time_s; overhead = Python wall minus the Rust call. "
+            "as time_s; overhead = Python wall minus the Rust call; with `.path` read = the same for a call "
+            "followed by reading `PlanResult.path`, whose NumPy array is made on that first read. "
             "`cnrrt batch` is the Rust binary planning the same query the same number of times on a map it "
             "prepares fully, as `cnrrt.Map` does ("
             + ("run here" if cli else "not run: the binary is not built")

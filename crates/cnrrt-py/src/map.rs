@@ -145,17 +145,17 @@ impl Map {
         guidance: &GuidanceArgs,
     ) -> PyResult<PlanResult> {
         let map = &self.inner;
-        let (plan, call_time) = py
-            .detach(|| plan_detached(map, &query, settings, guidance))
-            .or_raise()?;
-        PlanResult::new(
-            py,
-            plan,
-            call_time,
-            map.margin(),
-            settings.profile,
-            settings.seed,
-        )
+        py.detach(|| -> Result<PlanResult, PlanError> {
+            let (plan, call_time) = plan_detached(map, &query, settings, guidance)?;
+            Ok(PlanResult::new(
+                plan,
+                call_time,
+                map.margin(),
+                settings.profile,
+                settings.seed,
+            ))
+        })
+        .or_raise()
     }
 
     /// LTA*'s labels for `query`, with the interpreter detached.
@@ -396,34 +396,27 @@ impl Map {
         }
         .parse()?;
         let map = &self.inner;
-        let plans = py.detach(
-            || -> Result<Vec<(cnrrt::Plan, Duration)>, (usize, PlanError)> {
-                for (i, query) in queries.iter().enumerate() {
-                    map.problem(query).map_err(|e| (i, e))?;
-                }
-                queries
-                    .iter()
-                    .enumerate()
-                    .map(|(i, query)| {
-                        plan_detached(map, query, &settings, &guidance).map_err(|e| (i, e))
-                    })
-                    .collect()
-            },
-        );
-        let plans = plans.map_err(|(i, e)| prefix_error(py, e.to_py(), i))?;
-        plans
-            .into_iter()
-            .map(|(plan, call_time)| {
-                PlanResult::new(
-                    py,
-                    plan,
-                    call_time,
-                    map.margin(),
-                    settings.profile,
-                    settings.seed,
-                )
-            })
-            .collect()
+        let results = py.detach(|| -> Result<Vec<PlanResult>, (usize, PlanError)> {
+            for (i, query) in queries.iter().enumerate() {
+                map.problem(query).map_err(|e| (i, e))?;
+            }
+            queries
+                .iter()
+                .enumerate()
+                .map(|(i, query)| {
+                    let (plan, call_time) =
+                        plan_detached(map, query, &settings, &guidance).map_err(|e| (i, e))?;
+                    Ok(PlanResult::new(
+                        plan,
+                        call_time,
+                        map.margin(),
+                        settings.profile,
+                        settings.seed,
+                    ))
+                })
+                .collect()
+        });
+        results.map_err(|(i, e)| prefix_error(py, e.to_py(), i))
     }
 
     /// LTA*'s labels for the query ``start`` → ``goal``, as ``cnrrt dataset`` writes them:

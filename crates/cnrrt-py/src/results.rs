@@ -4,6 +4,7 @@ use cnrrt::core::{Point, Solution, StopReason};
 use cnrrt::grid::Mask;
 use numpy::{PyArray2, PyUntypedArrayMethods};
 use pyo3::prelude::*;
+use pyo3::sync::PyOnceLock;
 use pyo3::types::PyDict;
 
 /// One plan's answer (``Map.plan``, ``cnrrt.plan``).
@@ -37,9 +38,10 @@ pub struct PlanResult {
     /// Whether a valid path was found.
     #[pyo3(get)]
     success: bool,
-    /// The path, ``(N, 2)`` float64, ``x, y`` per row.
-    #[pyo3(get)]
-    path: Py<PyArray2<f64>>,
+    /// The path's points; the ``path`` array is made from them on first access, so a call
+    /// whose caller reads only ``success`` or ``length`` makes no NumPy array.
+    points: Vec<Point>,
+    path: PyOnceLock<Py<PyArray2<f64>>>,
     /// The path's length in cells (``inf`` without a path).
     #[pyo3(get)]
     length: f64,
@@ -88,17 +90,17 @@ fn xy(p: &Point) -> (f64, f64) {
 }
 
 impl PlanResult {
-    /// The result of `plan`, made while attached.
+    /// The result of `plan`: plain Rust data (the path array is made when read), so it can
+    /// be built while detached.
     pub(crate) fn new(
-        py: Python<'_>,
         plan: cnrrt::Plan,
         call_time: std::time::Duration,
         margin: f64,
         profile: cnrrt::Profile,
         seed: u64,
-    ) -> PyResult<Self> {
+    ) -> Self {
         let s: Solution = plan.solution;
-        Ok(Self {
+        Self {
             planner: plan.planner.name(),
             profile: profile.name(),
             seed,
@@ -106,7 +108,8 @@ impl PlanResult {
             start: xy(&plan.problem.start),
             goal: xy(&plan.problem.goal),
             success: s.is_success(),
-            path: convert::points(py, &s.path)?.unbind(),
+            points: s.path,
+            path: PyOnceLock::new(),
             length: s.length,
             smoothness: s.smoothness,
             iterations: s.iterations,
@@ -116,12 +119,25 @@ impl PlanResult {
             stop_reason: stop_reason(s.stop_reason),
             grid_fallback: plan.grid_fallback,
             mask: plan.mask,
-        })
+        }
+    }
+
+    /// The path array, made on the first call and kept (``r.path is r.path``).
+    fn path_array(&self, py: Python<'_>) -> PyResult<&Py<PyArray2<f64>>> {
+        self.path
+            .get_or_try_init(py, || convert::points(py, &self.points).map(Bound::unbind))
     }
 }
 
 #[pymethods]
 impl PlanResult {
+    /// The path, ``(N, 2)`` float64, ``x, y`` per row (made on the first read and kept: a
+    /// caller that reads only ``success`` or ``length`` pays for no array).
+    #[getter]
+    fn path<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        Ok(self.path_array(py)?.bind(py).clone())
+    }
+
     /// The region the learned planner followed, ``(H, W)`` bool (the predicted or given
     /// path region for Neural and Neural Informed RRT*, the waypoint region widened by the
     /// corner radius for Convex-Neural RRT*), or ``None`` for the other planners.
@@ -146,7 +162,8 @@ impl PlanResult {
         d.set_item("start", [self.start.0, self.start.1])?;
         d.set_item("goal", [self.goal.0, self.goal.1])?;
         d.set_item("success", self.success)?;
-        d.set_item("path", self.path.bind(py).call_method0("tolist")?)?;
+        let path: Vec<[f64; 2]> = self.points.iter().map(|p| [p.x, p.y]).collect();
+        d.set_item("path", path)?;
         d.set_item("length", finite(self.length))?;
         d.set_item("smoothness", finite(self.smoothness))?;
         d.set_item("time_s", self.time)?;
@@ -155,8 +172,8 @@ impl PlanResult {
         Ok(d)
     }
 
-    fn __repr__(&self, py: Python<'_>) -> String {
-        let points = self.path.bind(py).shape()[0];
+    fn __repr__(&self) -> String {
+        let points = self.points.len();
         format!(
             "PlanResult(planner={:?}, success={}, length={:.3}, points={points}, iterations={}, time={:.6})",
             self.planner,

@@ -31,9 +31,13 @@ SEED = 1
 
 def check_result(m: cnrrt.Map, r: cnrrt.PlanResult, start, goal, planner, profile, seed, learned_with_model):
     """Everything a result promises, checked independently."""
+    # Read before `path` is: the array is made on its first read, and the dict from the points.
+    path_before_any_read = r.to_dict()["path"]
     assert (r.planner, r.profile, r.seed, r.margin) == (planner, profile, seed, m.margin)
     assert r.start == (float(start[0]), float(start[1])) and r.goal == (float(goal[0]), float(goal[1]))
     assert r.path.dtype == np.float64 and r.path.ndim == 2 and r.path.shape[1] == 2
+    assert r.path is r.path, "the path array is made once and kept"
+    assert path_before_any_read == r.path.tolist()
     assert r.stop_reason in STOP_REASONS, r.stop_reason
     assert r.time >= 0.0 and r.iterations >= 0
     if planner in LEARNED:
