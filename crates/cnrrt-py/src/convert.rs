@@ -169,7 +169,11 @@ pub(crate) fn points<'py>(
     points: &[Point],
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
     let flat: Vec<f64> = points.iter().flat_map(|p| [p.x, p.y]).collect();
-    rows(py, flat, 2)
+    // Handed over in its shape: one array and its base, where `rows` makes a flat array, its
+    // base and a reshaped view (every plan result whose path is read pays for this).
+    let shaped = numpy::ndarray::Array2::from_shape_vec((points.len(), 2), flat)
+        .map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(e.to_string()))?;
+    Ok(PyArray2::from_owned_array(py, shaped))
 }
 
 /// A flat row-major vector as a `(len / columns, columns)` array (moved, not copied).
