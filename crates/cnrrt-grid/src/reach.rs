@@ -200,41 +200,51 @@ pub const UNREACHED: u32 = u32::MAX;
 /// ```
 pub fn grid_step_field(grid: &OccupancyGrid, from: (usize, usize)) -> Vec<u32> {
     let (w, h) = (grid.width(), grid.height());
-    let cells = grid.cells();
-    let mut steps = vec![NONE; w * h];
     if from.0 >= h || from.1 >= w {
-        return steps;
+        return vec![UNREACHED; w * h];
     }
-    let start = from.0 * w + from.1;
-    steps[start] = 0;
-    // One queue: cells enter in order of their steps, so each cell's first visit is its
-    // fewest.
-    let mut queue = Vec::with_capacity(w * h);
-    queue.push(start as u32);
-    let mut head = 0;
-    while head < queue.len() {
-        let i = queue[head] as usize;
-        head += 1;
-        let d = steps[i] + 1;
-        let c = i % w;
-        let mut visit = |j: usize| {
-            if !cells[j] && steps[j] == NONE {
-                steps[j] = d;
-                queue.push(j as u32);
+    // The search runs on a copy one cell larger on every side whose border and occupied cells
+    // hold BLOCKED, so a neighbour needs no bounds check, no column arithmetic and one
+    // comparison: only cells still at NONE are free and unvisited (the walk channel at 224²:
+    // 0.41 against 0.55 ms with index-checked neighbours and one queue of every cell).
+    const BLOCKED: u32 = u32::MAX - 1;
+    let pw = w + 2;
+    let mut padded = vec![BLOCKED; pw * (h + 2)];
+    for (r, row) in grid.cells().chunks_exact(w).enumerate() {
+        let out = &mut padded[(r + 1) * pw + 1..(r + 1) * pw + 1 + w];
+        for (o, &occupied) in out.iter_mut().zip(row) {
+            if !occupied {
+                *o = NONE;
             }
-        };
-        if c > 0 {
-            visit(i - 1);
         }
-        if c + 1 < w {
-            visit(i + 1);
+    }
+    let start = (from.0 + 1) * pw + from.1 + 1;
+    padded[start] = 0;
+    // Level by level: the cells `d` steps away, then those one more. Two frontiers of a few
+    // thousand cells stay in cache, where one queue of every cell would be megabytes.
+    let (mut now, mut next) = (vec![start as u32], Vec::new());
+    let mut d = 0;
+    while !now.is_empty() {
+        d += 1;
+        for &i in &now {
+            let i = i as usize;
+            for j in [i - 1, i + 1, i - pw, i + pw] {
+                if padded[j] == NONE {
+                    padded[j] = d;
+                    next.push(j as u32);
+                }
+            }
         }
-        if i >= w {
-            visit(i - w);
-        }
-        if i + w < w * h {
-            visit(i + w);
-        }
+        std::mem::swap(&mut now, &mut next);
+        next.clear();
+    }
+    let mut steps = Vec::with_capacity(w * h);
+    for r in 0..h {
+        let row = &padded[(r + 1) * pw + 1..(r + 1) * pw + 1 + w];
+        steps.extend(
+            row.iter()
+                .map(|&s| if s >= BLOCKED { UNREACHED } else { s }),
+        );
     }
     steps
 }

@@ -1,5 +1,6 @@
 //! Inference on one 224×224 map (the paper's query size), on one core, the walk channel a
-//! four-channel model reads, and the model load.
+//! four-channel model reads, and the model load; the walk channel and the squashed inference
+//! on the 1024² Berlin street map too, where the walk's two searches cover a million cells.
 //! The model is `fixtures/models/guidance.onnx`, or the file named by `CNRRT_BENCH_MODEL`.
 use cnrrt_core::Point;
 use cnrrt_grid::OccupancyGrid;
@@ -26,6 +27,29 @@ fn map() -> OccupancyGrid {
     .unwrap()
 }
 
+fn berlin_1024() -> OccupancyGrid {
+    let path =
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/movingai/Berlin_0_1024.map");
+    cnrrt_grid::io::load_map(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
+
+/// The free cell nearest to (`row`, `col`) along the diagonal (cell centres are at integer
+/// coordinates, docs/conventions.md).
+fn free_near(grid: &OccupancyGrid, row: usize, col: usize) -> Point {
+    (0..grid.width().min(grid.height()))
+        .flat_map(|k| {
+            [
+                (row + k, col + k),
+                (row.saturating_sub(k), col.saturating_sub(k)),
+            ]
+        })
+        .find(|&(r, c)| {
+            r < grid.height() && c < grid.width() && !grid.cells()[r * grid.width() + c]
+        })
+        .map(|(r, c)| Point::new(c as f64, r as f64))
+        .expect("the map has a free cell on its diagonal")
+}
+
 fn inference(c: &mut Criterion) {
     let path = model_path();
     let bytes = std::fs::read(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
@@ -39,6 +63,17 @@ fn inference(c: &mut Criterion) {
     c.bench_function("walk_channel_224", |b| {
         b.iter(|| cnrrt_dataset::walk_channel(black_box(&grid), &start, &goal))
     });
+    let berlin = berlin_1024();
+    let (from, to) = (free_near(&berlin, 16, 16), free_near(&berlin, 1008, 1008));
+    c.bench_function("walk_channel_1024", |b| {
+        b.iter(|| cnrrt_dataset::walk_channel(black_box(&berlin), &from, &to))
+    });
+    let mut large = c.benchmark_group("predict_1024");
+    large.sample_size(20);
+    large.bench_function("squash", |b| {
+        b.iter(|| predictor.predict(black_box(&berlin), &from, &to).unwrap())
+    });
+    large.finish();
     let mut group = c.benchmark_group("predictor_load");
     group.sample_size(10);
     group.bench_function("load_and_optimise", |b| {

@@ -258,12 +258,12 @@ impl ModelFrame {
             // cell is free only if every map cell in it is free.
             let mut seen = vec![false; fw * fh];
             let mut any_occupied = vec![false; fw * fh];
-            for r in 0..grid.height() {
-                for c in 0..grid.width() {
-                    let (mr, mc) = self.model_cell(r, c);
-                    let i = mr * fw + mc;
-                    seen[i] = true;
-                    any_occupied[i] |= grid.cells()[r * grid.width() + c];
+            let columns = self.frame_columns(grid.width());
+            for (r, row) in grid.cells().chunks_exact(grid.width()).enumerate() {
+                let base = self.model_cell(r, 0).0 * fw;
+                for (&cell, &mc) in row.iter().zip(&columns) {
+                    seen[base + mc] = true;
+                    any_occupied[base + mc] |= cell;
                 }
             }
             for i in 0..occupied.len() {
@@ -288,8 +288,7 @@ impl ModelFrame {
     /// ```
     pub fn to_frame_max(&self, channel: &[u8]) -> Vec<u8> {
         let mut out = vec![0u8; self.frame_width * self.frame_height];
-        // The frame cell of a map cell is separable: one column lookup for every row.
-        let columns: Vec<usize> = (0..self.width).map(|c| self.model_cell(0, c).1).collect();
+        let columns = self.frame_columns(self.width);
         for (r, row) in channel.chunks_exact(self.width).enumerate() {
             let frame_row = self.model_cell(r, 0).0 * self.frame_width;
             let out_row = &mut out[frame_row..frame_row + self.frame_width];
@@ -303,13 +302,28 @@ impl ModelFrame {
     /// A frame channel (`frame_width × frame_height`, row-major) brought back to the map's size.
     pub fn to_map(&self, channel: &[f32]) -> Vec<f32> {
         let mut out = Vec::with_capacity(self.width * self.height);
+        let columns = self.frame_columns(self.width);
+        let mut previous = None;
         for r in 0..self.height {
-            for c in 0..self.width {
-                let (mr, mc) = self.model_cell(r, c);
-                out.push(channel[mr * self.frame_width + mc]);
+            let mr = self.model_cell(r, 0).0;
+            if previous == Some(mr) {
+                // The map rows of one frame row are equal: copy the one just written.
+                let last = out.len() - self.width;
+                out.extend_from_within(last..);
+            } else {
+                let frame_row = &channel[mr * self.frame_width..(mr + 1) * self.frame_width];
+                out.extend(columns.iter().map(|&mc| frame_row[mc]));
             }
+            previous = Some(mr);
         }
         out
+    }
+
+    /// The frame column of each of `width` map columns. [`Self::model_cell`] is separable, so
+    /// a whole map is framed with one such lookup and one row per map row, not a division
+    /// per cell.
+    fn frame_columns(&self, width: usize) -> Vec<usize> {
+        (0..width).map(|c| self.model_cell(0, c).1).collect()
     }
 }
 
@@ -398,6 +412,41 @@ mod tests {
         assert_eq!(FramePolicy::default(), FramePolicy::Squash);
         for bad in ["", "native:100", "native:x", "tiles"] {
             assert!(bad.parse::<FramePolicy>().is_err(), "{bad}");
+        }
+    }
+
+    #[test]
+    fn separable_framing_equals_the_per_cell_definition() {
+        // to_map and grid look a row and a column up once each; the definition looks up
+        // model_cell for every cell. Odd, unequal sides exercise the rounding.
+        for (w, h) in [(1000, 500), (449, 300), (230, 1021), (224, 225)] {
+            let f = ModelFrame::new(w, h);
+            let (fw, fh) = (f.frame_width, f.frame_height);
+            let channel: Vec<f32> = (0..fw * fh).map(|i| i as f32).collect();
+            let expected: Vec<f32> = (0..h * w)
+                .map(|i| {
+                    let (mr, mc) = f.model_cell(i / w, i % w);
+                    channel[mr * fw + mc]
+                })
+                .collect();
+            assert_eq!(f.to_map(&channel), expected, "to_map at {w}x{h}");
+            let g = OccupancyGrid::from_fn(w, h, |r, c| (r * 7 + c * 13) % 29 == 0).unwrap();
+            // Per frame cell: does it hold any map cell, and any occupied one?
+            let (mut holds, mut holds_occupied) = (vec![false; fw * fh], vec![false; fw * fh]);
+            for i in 0..h * w {
+                let (mr, mc) = f.model_cell(i / w, i % w);
+                holds[mr * fw + mc] = true;
+                holds_occupied[mr * fw + mc] |= g.cells()[i];
+            }
+            let framed = f.grid(&g);
+            for k in 0..fw * fh {
+                let occupied = !holds[k] || holds_occupied[k];
+                assert_eq!(
+                    framed.get(k / fw, k % fw),
+                    Some(occupied),
+                    "grid at {w}x{h}, cell {k}"
+                );
+            }
         }
     }
 
