@@ -7,6 +7,8 @@ for the last epochs") quotes the table this prints.
 
 Maps: `cnrrt generate` at medium and hard density, seeds 91001-91010 (used nowhere else), one
 query each (its scenario), margin as generated; Convex-Neural RRT* in the paper profile, seed 0.
+Its region is the thresholded waypoint mask itself (the corner radius is 0 by default), so a
+corner inside it is a predicted corner.
 """
 import subprocess
 from pathlib import Path

@@ -10,8 +10,10 @@
 # - the four models the shipped one replaces, from git history (commits 3ef520f, 64cf11b,
 #   714fcea and 13141e7: the first, the second, the third (without the walk channel) and the
 #   fourth (the walk channel, 22 epochs at learning rate 10⁻³)).
-# A candidate already trained (its target/candidates/<name>/guidance.onnx there) is not
-# trained again: its dataset and command are fixed here, so the run would repeat it.
+# A candidate already trained on this dataset (its target/candidates/<name>/guidance.json
+# records `--data <the folder>`) is not trained again: the run would repeat it.
+# Last, the shipped model and the label again at 20 seeds, for the per-set gap's interval
+# (docs/results/gap-20-seeds/).
 set -euo pipefail
 data="${1:-target/dataset-berlin-1024}"
 py=${PY:-.venv/bin/python} # PY: a Python with training/requirements.lock installed
@@ -22,7 +24,7 @@ mkdir -p target/models
 for spec in "unet 16 4 v2-2-epochs" "unet 8 4 unet-8-s4-2-epochs"; do
     read -r arch base stride name <<<"$spec"
     echo "== $name"
-    [ -f "target/candidates/$name/guidance.onnx" ] || $py training/train.py --data "$data" --out "target/candidates/$name" \
+    grep -q -- "--data $data " "target/candidates/$name/guidance.json" 2>/dev/null || $py training/train.py --data "$data" --out "target/candidates/$name" \
         --arch "$arch" --base "$base" --stem-stride "$stride" --epochs 2
     cp "target/candidates/$name/guidance.onnx" "target/models/$name.onnx"
 done
@@ -38,3 +40,5 @@ git show 714fcea:fixtures/models/guidance.onnx > target/models/third-model.onnx
 git show 13141e7:fixtures/models/guidance.onnx > target/models/fourth-model.onnx
 target/release/cnrrt-bench guidance --models fixtures/models/guidance.onnx,target/models/v5-recall-0.95.onnx,target/models/fourth-model.onnx,target/models/third-model.onnx,target/models/second-model.onnx,target/models/v2-2-epochs.onnx,target/models/unet-8-s4-2-epochs.onnx,target/models/first-model.onnx \
     --seeds 5 --collection eval --frames squash,native:512,native:1024,auto --processes 7
+target/release/cnrrt-bench guidance --models fixtures/models/guidance.onnx --seeds 20 --collection eval \
+    --frames squash --processes 2 --made-by scripts/train_candidates.sh --out docs/results/gap-20-seeds

@@ -1,7 +1,8 @@
 """Checks that a resumed training run is the uninterrupted run: trains a small network for two
 epochs in one go and for one epoch then one resumed epoch, and compares the weights. Also
 checks that a resumed part runs at its own `--lr` (Adam's state carries the earlier rate):
-the part records it, the optimiser holds it, and its weights differ from the default rate's.
+the part records it, the optimiser holds it, and its weights differ from the default rate's;
+and that a further part without `--lr` goes on at that rate.
 
     .venv/bin/python training/check_resume.py --data target/dataset-small
 
@@ -43,6 +44,10 @@ def main():
         train(args.data, tmp / "parts", 2, resume=first)
         train(args.data, tmp / "lower", 2, resume=first, extra=("--lr", "3e-4"))
         lower = torch.load(tmp / "lower" / "checkpoint.pt", weights_only=False)
+        # A further part without --lr goes on at the rate it resumes from.
+        train(args.data, tmp / "lower", 3, resume=tmp / "lower" / "checkpoint.pt")
+        kept = torch.load(tmp / "lower" / "checkpoint.pt", weights_only=False)
+        kept_rates = [g["lr"] for g in kept["optimizer"]["param_groups"]]
         a = torch.load(tmp / "straight" / "checkpoint.pt", weights_only=False)
         b = torch.load(tmp / "parts" / "checkpoint.pt", weights_only=False)
         differing = [k for k in a["net"] if not torch.equal(a["net"][k], b["net"][k])]
@@ -52,6 +57,9 @@ def main():
         moved_otherwise = any(not torch.equal(lower["net"][k], b["net"][k]) for k in b["net"])
     if differing or not same_history:
         print(f"resumed run differs: {len(differing)} tensors, history equal: {same_history}")
+        sys.exit(1)
+    if kept_rates != [3e-4] * len(kept_rates) or kept["parts"][-1].get("lr") != 3e-4:
+        print(f"a part without --lr after one at 3e-4 ran at {kept_rates}")
         sys.exit(1)
     if rates != [3e-4] * len(rates) or recorded != 3e-4 or not moved_otherwise:
         print(f"--lr on a resumed part: optimiser rates {rates}, recorded {recorded}, "

@@ -74,17 +74,30 @@ def main():
     for part in t.get("parts") or []:
         if part["command"] == "(not recorded by this checkpoint)":
             part["command"] = "(the 2-epoch candidate run of scripts/train_candidates.sh; its checkpoint predates the record of commands)"
-    parts = t.get("parts") or [{"command": card["command"], "first_epoch": 1, "last_epoch": t["epochs"], "seconds": t["seconds"]}]
+    parts = t.get("parts") or [{"command": card["command"], "first_epoch": 1, "last_epoch": t["epochs"],
+                                "seconds": t["seconds"], "lr": t["lr"]}]
     parts_text = "\n".join(
         f"  {i + 1}. epochs {p['first_epoch']}–{p['last_epoch']}, {p['seconds'] / 60:.1f} min, "
         f"learning rate {p.get('lr', 1e-3):g}: `{p['command']}`"
         for i, p in enumerate(parts)
     )
-    # Parts before the rate was recorded ran at the default, 10⁻³ (the paper's).
-    rates = sorted({p.get("lr", 1e-3) for p in parts}, reverse=True)
+    # The rate of each run of parts, in their order; parts before the rate was recorded ran
+    # at the default, 10⁻³ (the paper's).
+    spans = []
+    for p in parts:
+        rate = p.get("lr", 1e-3)
+        if spans and spans[-1][0] == rate:
+            spans[-1][2] = p["last_epoch"]
+        else:
+            spans.append([rate, p["first_epoch"], p["last_epoch"]])
+    rates = [rate for rate, _, _ in spans]
+
+    def rate_name(rate):
+        return f"{rate:g}" + (" (the paper's)" if rate == 1e-3 else "")
+
     rate_text = (
-        f"learning rate {rates[0]:g} (the paper's)" if len(rates) == 1
-        else f"learning rate {rates[0]:g} (the paper's), lowered to {', '.join(f'{r:g}' for r in rates[1:])} for the last part(s) as listed above"
+        f"learning rate {rate_name(rates[0])}" if len(spans) == 1
+        else "learning rate " + ", then ".join(f"{rate_name(r)} for epochs {a}–{b}" for r, a, b in spans)
     )
     corner_term = (
         f"; the last part adds the corner term at weight {t['corner_weight']:g} (a class-balanced "
@@ -209,7 +222,8 @@ which the training command writes, `docs/results/guidance.md`, which
   earlier command's data).
 - To continue training: `.venv/bin/python training/train.py --data target/dataset --out
   fixtures/models --resume fixtures/models/checkpoint.pt --epochs N{corner_flag}{walk_flag}` (N = the total epochs
-  wanted). The committed `fixtures/models/checkpoint.pt` holds the weights, Adam's state, the
+  wanted; it goes on at the last part's learning rate, {rates[-1]:g}, unless `--lr` names
+  another). The committed `fixtures/models/checkpoint.pt` holds the weights, Adam's state, the
   random state and the history, so the continued run is the run a longer schedule would have
   made; `--max-minutes M` ends a part after the first epoch past M minutes.
 - Adam, {rate_text}, batch {t['batch']}, {t['epochs']} epochs in all, seed

@@ -16,8 +16,9 @@ The Rust parity test runs the ONNX file on the parity input and compares with ou
 Resuming: `--resume <out>/checkpoint.pt --epochs N` continues the same run (same architecture,
 data order and history) up to N epochs in all, so a longer schedule runs in several parts.
 `--max-minutes M` stops after the first epoch that ends past M minutes, checkpoint written.
-`--lr` applies to the resumed part too (Adam's moments carry over, its rate does not), so a
-schedule that lowers the rate for its last epochs is a last part with a smaller `--lr`.
+A resumed part goes on at the checkpoint's learning rate unless `--lr` names another (Adam's
+moments carry over either way), so a schedule that lowers the rate for its last epochs is a
+last part with a smaller `--lr`.
 """
 
 import argparse
@@ -202,7 +203,8 @@ def main():
     ap.add_argument("--walk-channel", action="store_true",
                     help="a fourth input channel, the walk channel of walks.npy (a 3-channel checkpoint is widened, its new weights at zero)")
     ap.add_argument("--max-minutes", type=float, default=0, help="stop after the epoch that ends past this (0: no limit)")
-    ap.add_argument("--lr", type=float, default=1e-3)
+    ap.add_argument("--lr", type=float, default=None,
+                    help="Adam's learning rate (default: 1e-3, the paper's; a resumed part keeps its checkpoint's)")
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--limit", type=int, default=0, help="train on at most this many samples (0: all)")
     ap.add_argument("--steps", type=int, default=0, help="stop after this many steps (smoke test)")
@@ -246,17 +248,19 @@ def main():
     net = UNet(args.base, arch=args.arch, stem_stride=args.stem_stride, in_channels=in_channels).to(
         memory_format=torch.channels_last
     )
-    opt = torch.optim.Adam(net.parameters(), lr=args.lr)
+    opt = torch.optim.Adam(net.parameters(), lr=args.lr if args.lr is not None else 1e-3)
     if resumed is not None:
         if resumed.get("in_channels", 3) < in_channels:
             widen_input(resumed["net"], resumed["optimizer"], in_channels)
             print(f"widened the checkpoint's input to {in_channels} channels (new weights at zero)", flush=True)
         net.load_state_dict(resumed["net"])
         opt.load_state_dict(resumed["optimizer"])
-        # The optimiser's state carries the earlier part's rate; this part runs at --lr, so a
+        # The optimiser's state carries the earlier part's rate: a part without --lr goes on
+        # at it (the run a longer schedule would have made), one with --lr runs at that, so a
         # schedule can lower the rate for its last epochs (each part records its rate).
-        for group in opt.param_groups:
-            group["lr"] = args.lr
+        if args.lr is not None:
+            for group in opt.param_groups:
+                group["lr"] = args.lr
         rng.bit_generator.state = resumed["rng"]
         torch.set_rng_state(resumed["torch_rng"])
         history, first_epoch = resumed["history"], resumed["epoch"] + 1
@@ -266,6 +270,7 @@ def main():
              "last_epoch": resumed["epoch"], "seconds": resumed["seconds"]}
         ]
         print(f"resumed {args.resume} after epoch {resumed['epoch']}", flush=True)
+    args.lr = opt.param_groups[0]["lr"]  # the rate this part runs at, as recorded
     params = sum(p.numel() for p in net.parameters())
     print(f"{net.describe()}: {params} parameters", flush=True)
     steps_per_epoch = (len(train_idx) + args.batch - 1) // args.batch

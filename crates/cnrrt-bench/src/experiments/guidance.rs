@@ -248,33 +248,70 @@ fn outcome(
 
 /// The paired success gap of `model` over `label` for the runs of variant `variant` in the
 /// sets `keep` accepts: each model run is matched with the label run of the same problem and
-/// seed. Returns the gap (a share, model minus label), the half-width of its normal 95 %
-/// interval (1.96 standard errors of the mean paired difference) and the number of pairs.
+/// seed. The seeds of one map are not independent samples of the set, so the interval takes
+/// the problem as its unit: the gap is the mean over problems of each problem's mean paired
+/// difference, and the half-width of its 95 % interval is Student's t over the problems
+/// times their standard error (`None` with fewer than two problems). Returns the gap (a
+/// share, model minus label), that half-width, the pairs and the problems.
 fn paired_gap(
     model: &ReliabilityResult,
     label: &ReliabilityResult,
     variant: &str,
     keep: impl Fn(&str) -> bool,
-) -> (f64, f64, usize) {
-    let differences: Vec<f64> = model
+) -> (f64, Option<f64>, usize, usize) {
+    let mut by_problem: Vec<(&str, Vec<f64>)> = Vec::new();
+    let mut pairs = 0;
+    for m in model
         .runs
         .iter()
         .filter(|r| r.variant == variant && keep(&r.set))
-        .filter_map(|m| {
-            label
-                .runs
-                .iter()
-                .find(|l| l.variant == variant && l.problem == m.problem && l.seed == m.seed)
-                .map(|l| f64::from(u8::from(m.success)) - f64::from(u8::from(l.success)))
-        })
-        .collect();
-    let n = differences.len();
-    if n == 0 {
-        return (0.0, 0.0, 0);
+    {
+        let Some(l) = label
+            .runs
+            .iter()
+            .find(|l| l.variant == variant && l.problem == m.problem && l.seed == m.seed)
+        else {
+            continue;
+        };
+        let d = f64::from(u8::from(m.success)) - f64::from(u8::from(l.success));
+        match by_problem.iter_mut().find(|(p, _)| *p == m.problem) {
+            Some((_, ds)) => ds.push(d),
+            None => by_problem.push((&m.problem, vec![d])),
+        }
+        pairs += 1;
     }
-    let mean = differences.iter().sum::<f64>() / n as f64;
-    let variance = differences.iter().map(|d| (d - mean).powi(2)).sum::<f64>() / n as f64;
-    (mean, 1.96 * (variance / n as f64).sqrt(), n)
+    let means: Vec<f64> = by_problem
+        .iter()
+        .map(|(_, ds)| ds.iter().sum::<f64>() / ds.len() as f64)
+        .collect();
+    let problems = means.len();
+    if problems == 0 {
+        return (0.0, None, 0, 0);
+    }
+    let gap = means.iter().sum::<f64>() / problems as f64;
+    let half_width = (problems >= 2).then(|| {
+        let variance = means.iter().map(|d| (d - gap).powi(2)).sum::<f64>() / (problems - 1) as f64;
+        student_t_975(problems - 1) * (variance / problems as f64).sqrt()
+    });
+    (gap, half_width, pairs, problems)
+}
+
+/// The 97.5 % quantile of Student's t with `df` degrees of freedom: tabulated to 30, then
+/// two Cornish–Fisher terms (within 0.001 of the exact value there).
+fn student_t_975(df: usize) -> f64 {
+    const TABLE: [f64; 30] = [
+        12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179, 2.160,
+        2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064, 2.060, 2.056,
+        2.052, 2.048, 2.045, 2.042,
+    ];
+    match df {
+        0 => f64::INFINITY,
+        1..=30 => TABLE[df - 1],
+        _ => {
+            let v = df as f64;
+            1.959_964 + 2.372_4 / v + 2.822_6 / (v * v)
+        }
+    }
 }
 
 fn sets_of(problems: &[SetProblem]) -> Vec<String> {
@@ -322,6 +359,7 @@ pub fn guidance(args: GuidanceArgs) -> Result<(), Failure> {
     if let Some(script) = &args.made_by {
         command.push_str(&format!(" --made-by {script}"));
     }
+    command.push_str(&format!(" --out {}", args.out.display()));
     writeln!(
         md,
         "# Guidance models compared ({} collection)\n",
@@ -452,11 +490,11 @@ pub fn guidance(args: GuidanceArgs) -> Result<(), Failure> {
     )?;
     writeln!(
         md,
-        "Convex-Neural RRT*'s success with the model's region and with the LTA* label as the region; the gap is the model's share of the failures. Each model run is paired with the label run of the same problem and seed; ± is the half-width of the gap's 95 % interval (1.96 standard errors of the paired differences), so a gap inside it is not told apart from none by these runs.\n"
+        "Convex-Neural RRT*'s success with the model's region and with the LTA* label as the region; the gap is the model's share of the failures. Each model run is paired with the label run of the same problem and seed. The seeds of one map are not independent samples of the set, so the gap is the mean over the problems of each problem's mean paired difference, and ± is the half-width of its 95 % interval with the problem as the unit (Student's t over the problems times their standard error): a gap inside it is not told apart from none by these problems.\n"
     )?;
     writeln!(
         md,
-        "| set | waypoint recall | paper: model | paper: label | paper gap (points) | ± (95 %) | pairs | practical: model | practical: label |\n|---|---|---|---|---|---|---|---|---|"
+        "| set | waypoint recall | paper: model | paper: label | paper gap (points) | ± (95 %) | problems (pairs) | practical: model | practical: label |\n|---|---|---|---|---|---|---|---|---|"
     )?;
     let model_result = &per_model[0];
     for set in &sets {
@@ -465,16 +503,16 @@ pub fn guidance(args: GuidanceArgs) -> Result<(), Failure> {
         let (pla, _) = outcome(&label, &label_of(Profile::Paper), here);
         let (qm, _) = outcome(model_result, &label_of(Profile::Practical), here);
         let (qla, _) = outcome(&label, &label_of(Profile::Practical), here);
-        let (gap, half_width, pairs) =
+        let (gap, half_width, pairs, problems) =
             paired_gap(model_result, &label, &label_of(Profile::Paper), here);
         writeln!(
             md,
-            "| {set} | {} | {:.1}% | {:.1}% | {:+.1} | {:.1} | {pairs} | {:.1}% | {:.1}% |",
+            "| {set} | {} | {:.1}% | {:.1}% | {:+.1} | {} | {problems} ({pairs}) | {:.1}% | {:.1}% |",
             fmt_value(recall_of(&model_result.coverage, |c| &c.set == set), 3),
             100.0 * pm,
             100.0 * pla,
             100.0 * gap,
-            100.0 * half_width,
+            fmt_value(half_width.map(|h| 100.0 * h), 1),
             100.0 * qm,
             100.0 * qla,
         )?;
@@ -574,4 +612,77 @@ pub fn guidance(args: GuidanceArgs) -> Result<(), Failure> {
     save(&args.out, &format!("{stem}.json"), json)?;
     print!("{md}");
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::reliability::ReliabilityRun;
+
+    fn runs(problem: &str, successes: [bool; 5]) -> Vec<ReliabilityRun> {
+        successes
+            .iter()
+            .enumerate()
+            .map(|(seed, &success)| ReliabilityRun {
+                set: "s".into(),
+                problem: problem.into(),
+                variant: "v".into(),
+                seed: seed as u64,
+                success,
+                valid: true,
+                ratio: None,
+                smoothness: None,
+                time_s: 0.0,
+                inference_s: None,
+            })
+            .collect()
+    }
+
+    fn result(problems: &[(&str, [bool; 5])]) -> ReliabilityResult {
+        ReliabilityResult {
+            runs: problems.iter().flat_map(|(p, s)| runs(p, *s)).collect(),
+            optimum: Vec::new(),
+            coverage: Vec::new(),
+        }
+    }
+
+    #[test]
+    fn the_paired_gap_takes_the_problem_as_its_unit() {
+        let (t, f) = (true, false);
+        // Per-problem mean differences 0.4, -0.2 and 0, worked out by hand: the gap is their
+        // mean, 1/15, and the half-width t(0.975, 2) = 4.303 times sqrt(0.28/3/3).
+        let model = result(&[("a", [t, t, t, t, f]), ("b", [f; 5]), ("c", [t; 5])]);
+        let label = result(&[
+            ("a", [t, t, f, f, f]),
+            ("b", [f, f, f, f, t]),
+            ("c", [t; 5]),
+        ]);
+        let (gap, half_width, pairs, problems) = paired_gap(&model, &label, "v", |_| true);
+        assert!((gap - 1.0 / 15.0).abs() < 1e-12, "{gap}");
+        let expected = 4.303 * (0.28_f64 / 3.0 / 3.0).sqrt();
+        assert!(
+            (half_width.unwrap() - expected).abs() < 1e-12,
+            "{half_width:?}"
+        );
+        assert_eq!((pairs, problems), (15, 3));
+        // One problem has no spread to measure.
+        let single = paired_gap(
+            &result(&[("a", [t; 5])]),
+            &result(&[("a", [f; 5])]),
+            "v",
+            |_| true,
+        );
+        assert_eq!((single.0, single.1, single.3), (1.0, None, 1));
+    }
+
+    #[test]
+    fn student_t_is_tabulated_and_then_approximated_closely() {
+        assert_eq!(student_t_975(1), 12.706);
+        assert_eq!(student_t_975(30), 2.042);
+        // Exact 97.5 % quantiles at 31, 40 and 120 degrees of freedom.
+        for (df, exact) in [(31, 2.0395), (40, 2.0211), (120, 1.9799)] {
+            assert!((student_t_975(df) - exact).abs() < 0.001, "{df}");
+        }
+        assert!(student_t_975(0).is_infinite());
+    }
 }
