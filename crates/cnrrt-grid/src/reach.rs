@@ -206,7 +206,7 @@ pub fn grid_step_field(grid: &OccupancyGrid, from: (usize, usize)) -> Vec<u32> {
     // The search runs on a copy one cell larger on every side whose border and occupied cells
     // hold BLOCKED, so a neighbour needs no bounds check, no column arithmetic and one
     // comparison: only cells still at NONE are free and unvisited (the walk channel at 224²:
-    // 0.41 against 0.55 ms with index-checked neighbours and one queue of every cell).
+    // 0.41–0.50 against 0.55 ms with index-checked neighbours and one queue of every cell).
     const BLOCKED: u32 = u32::MAX - 1;
     let pw = w + 2;
     let mut padded = vec![BLOCKED; pw * (h + 2)];

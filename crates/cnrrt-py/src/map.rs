@@ -8,7 +8,7 @@ use cnrrt::{Guidance, PlanError, Preparation, PreparedMap, Query};
 use numpy::{PyArray1, PyArray2, PyArray3, PyArrayMethods};
 use pyo3::prelude::*;
 use std::path::PathBuf;
-use std::time::{Duration, Instant};
+use std::time::Instant;
 
 /// A map prepared for planning: the raw grid, the planning grid (the raw grid inflated by
 /// ``margin`` cells), its convex corners and LTA*'s structures, built once. Plan as many
@@ -71,14 +71,14 @@ fn query(start: &Bound<'_, PyAny>, goal: &Bound<'_, PyAny>) -> PyResult<Query> {
     ))
 }
 
-/// One query's plan and the whole Rust call's time (query check, options, model lookup, the
-/// plan, freeing the prediction), run without the interpreter.
+/// One query's result, with the whole Rust call's time (query check, options, model lookup,
+/// the plan, freeing the prediction) as its `call_time`, made without the interpreter.
 fn plan_detached(
     map: &PreparedMap,
     query: &Query,
     settings: &Settings,
     guidance: &GuidanceArgs,
-) -> Result<(cnrrt::Plan, Duration), PlanError> {
+) -> Result<PlanResult, PlanError> {
     let started = Instant::now();
     let problem = map.problem(query)?;
     let options = settings.options(Some((&problem, map.planning())));
@@ -98,7 +98,14 @@ fn plan_detached(
     plan.config = None;
     plan.solution.cost_trace = Vec::new();
     plan.solution.tree = Vec::new();
-    Ok((plan, started.elapsed()))
+    let call_time = started.elapsed();
+    Ok(PlanResult::new(
+        plan,
+        call_time,
+        map.margin(),
+        settings.profile,
+        settings.seed,
+    ))
 }
 
 /// The queries of `plan_many`: an iterable of `(start, goal)` pairs.
@@ -145,17 +152,8 @@ impl Map {
         guidance: &GuidanceArgs,
     ) -> PyResult<PlanResult> {
         let map = &self.inner;
-        py.detach(|| -> Result<PlanResult, PlanError> {
-            let (plan, call_time) = plan_detached(map, &query, settings, guidance)?;
-            Ok(PlanResult::new(
-                plan,
-                call_time,
-                map.margin(),
-                settings.profile,
-                settings.seed,
-            ))
-        })
-        .or_raise()
+        py.detach(|| plan_detached(map, &query, settings, guidance))
+            .or_raise()
     }
 
     /// LTA*'s labels for `query`, with the interpreter detached.
@@ -404,15 +402,7 @@ impl Map {
                 .iter()
                 .enumerate()
                 .map(|(i, query)| {
-                    let (plan, call_time) =
-                        plan_detached(map, query, &settings, &guidance).map_err(|e| (i, e))?;
-                    Ok(PlanResult::new(
-                        plan,
-                        call_time,
-                        map.margin(),
-                        settings.profile,
-                        settings.seed,
-                    ))
+                    plan_detached(map, query, &settings, &guidance).map_err(|e| (i, e))
                 })
                 .collect()
         });
