@@ -5,7 +5,7 @@
 # docs/results/walk-channel/guidance-tune.md and .json; about 30 minutes on 2 cores, one run
 # at a time). The third model and its epoch-16 checkpoint are `git show 714fcea:…`.
 set -euo pipefail
-py=.venv/bin/python
+py=${PY:-.venv/bin/python} # PY: a Python with training/requirements.lock installed
 cargo build --release -p cnrrt-bench -p cnrrt-cli
 source scripts/datasets.sh
 dataset_three_scales target/dataset
@@ -18,7 +18,8 @@ $py training/train.py --data target/dataset --out target/candidates/walk-22 \
     --resume target/candidates/third-model.pt --walk-channel --epochs 22 --corner-weight 1 \
     | tee target/candidates/walk-22/train.log
 target/release/cnrrt-bench guidance --models target/candidates/walk-22/guidance.onnx,target/models/three-channel.onnx \
-    --seeds 5 --collection tune --frames squash --processes 2 --out docs/results/walk-channel
+    --seeds 5 --collection tune --frames squash --processes 2 --made-by scripts/walk_channel.sh \
+    --out docs/results/walk-channel
 $py - <<'PY'
 import json
 print("| model | val. recall | predicted corners (precision) | val. IoU waypoint / path | test recall |")

@@ -153,6 +153,9 @@ enum Command {
     /// Guidance models compared: speed, waypoint recall, Convex-Neural RRT* with each and with
     /// the label, and the frame policies on the street maps (guidance.md and guidance.json).
     Guidance(experiments::guidance::GuidanceArgs),
+    /// The model's paper-profile gap to the LTA* label on a larger held-out sample of every
+    /// density and family, drawn from fresh seeds (gap.md and gap.json).
+    Gap(experiments::gap::GapArgs),
     /// Loads a model and times its first two inferences in this fresh process (JSON on
     /// stdout; run by `guidance`).
     FirstInference {
@@ -268,6 +271,7 @@ fn execute(cli: Cli) -> Result<(), Failure> {
         } => experiments::scaling::scaling(&data, queries, seeds, model.as_deref(), &out),
         Command::Reliability(args) => experiments::reliability::reliability(args),
         Command::Guidance(args) => experiments::guidance::guidance(args),
+        Command::Gap(args) => experiments::gap::gap(args),
         Command::FirstInference { model } => {
             let figures = experiments::guidance::first_inference(&model)?;
             println!("{}", serde_json::to_string(&figures)?);

@@ -15,7 +15,7 @@ use crate::Posed;
 use crate::{BenchError, fixture_problems};
 use cnrrt::Query;
 use cnrrt::grid::OccupancyGrid;
-use cnrrt::grid::families::{Family, FamilyScenario, generate_family_map};
+use cnrrt::grid::families::{Family, FamilyScenario, city_crop, generate_family_map};
 use cnrrt::grid::generate::{Density, GeneratorOptions, generate_map};
 use cnrrt::grid::io::{self, ScenarioEntry};
 use cnrrt::grid::scenarios::load_scenarios;
@@ -174,6 +174,71 @@ pub fn large_family_problems(
             )
         })
         .collect()
+}
+
+/// The evaluation city `held_out_sample` crops for `seed` (`Boston`, `Paris`).
+pub fn city_name(seed: u64) -> &'static str {
+    let file = EVAL_CITIES[seed as usize % EVAL_CITIES.len()];
+    file.split('_').next().unwrap_or(file)
+}
+
+/// A larger held-out sample of every fixture density and every evaluation family, drawn
+/// on the fly: `maps` maps per set, seeds `first_seed` on (the same seed in every set; the
+/// generator salts each family), margin 2, city crops cut from the evaluation cities in
+/// turn, as `cnrrt families` cuts them. The sets are named `{density}` and `{family}`; a
+/// city crop's problem name holds its city (`city-crop/Boston/90000`).
+/// For measuring a gap more tightly than the committed sets' 6 and 20 maps allow; the seeds
+/// must be ones no training set, tuning collection or committed file uses.
+pub fn held_out_sample(maps: usize, first_seed: u64) -> Result<Vec<SetProblem>, BenchError> {
+    let opts = GeneratorOptions::default();
+    let movingai = fixtures_root().join("movingai");
+    let cities: Vec<OccupancyGrid> = EVAL_CITIES
+        .iter()
+        .map(|name| {
+            let path = movingai.join(name);
+            io::load_map(&path).map_err(|e| fail(&path, e))
+        })
+        .collect::<Result<_, _>>()?;
+    let generated = |e| fail(Path::new("generator"), e);
+    let mut out = Vec::new();
+    for density in Density::ALL {
+        for seed in (0..maps as u64).map(|i| first_seed + i) {
+            let m = generate_map(density, seed, &opts).map_err(generated)?;
+            let name = format!("{density}/{seed}");
+            out.push(query(
+                density.name(),
+                name,
+                m.raw,
+                m.margin,
+                m.start,
+                m.goal,
+            )?);
+        }
+    }
+    for family in FAMILIES {
+        for seed in (0..maps as u64).map(|i| first_seed + i) {
+            let m = match family {
+                Family::CityCrop => {
+                    city_crop(&cities[seed as usize % EVAL_CITIES.len()], seed, &opts)
+                }
+                f => generate_family_map(f, seed, &opts),
+            }
+            .map_err(generated)?;
+            let name = match family {
+                Family::CityCrop => format!("{family}/{}/{seed}", city_name(seed)),
+                _ => format!("{family}/{seed}"),
+            };
+            out.push(query(
+                family.name(),
+                name,
+                m.raw,
+                m.margin,
+                m.start,
+                m.goal,
+            )?);
+        }
+    }
+    Ok(out)
 }
 
 /// Every family in evaluation order, city crops last.

@@ -226,7 +226,7 @@ fn convex_variants() -> Vec<Variant> {
 }
 
 /// Success share and mean length / LTA* of the runs of `label` in sets `keep` selects.
-fn outcome(
+pub(crate) fn outcome(
     result: &ReliabilityResult,
     label: &str,
     keep: impl Fn(&str) -> bool,
@@ -253,12 +253,18 @@ fn outcome(
 /// difference, and the half-width of its 95 % interval is Student's t over the problems
 /// times their standard error (`None` with fewer than two problems). Returns the gap (a
 /// share, model minus label), that half-width, the pairs and the problems.
-fn paired_gap(
+pub(crate) fn paired_gap(
     model: &ReliabilityResult,
     label: &ReliabilityResult,
     variant: &str,
     keep: impl Fn(&str) -> bool,
 ) -> (f64, Option<f64>, usize, usize) {
+    let label_runs: std::collections::HashMap<(&str, u64), bool> = label
+        .runs
+        .iter()
+        .filter(|r| r.variant == variant)
+        .map(|r| ((r.problem.as_str(), r.seed), r.success))
+        .collect();
     let mut by_problem: Vec<(&str, Vec<f64>)> = Vec::new();
     let mut pairs = 0;
     for m in model
@@ -266,14 +272,10 @@ fn paired_gap(
         .iter()
         .filter(|r| r.variant == variant && keep(&r.set))
     {
-        let Some(l) = label
-            .runs
-            .iter()
-            .find(|l| l.variant == variant && l.problem == m.problem && l.seed == m.seed)
-        else {
+        let Some(&label_success) = label_runs.get(&(m.problem.as_str(), m.seed)) else {
             continue;
         };
-        let d = f64::from(u8::from(m.success)) - f64::from(u8::from(l.success));
+        let d = f64::from(u8::from(m.success)) - f64::from(u8::from(label_success));
         match by_problem.iter_mut().find(|(p, _)| *p == m.problem) {
             Some((_, ds)) => ds.push(d),
             None => by_problem.push((&m.problem, vec![d])),
@@ -314,7 +316,8 @@ fn student_t_975(df: usize) -> f64 {
     }
 }
 
-fn sets_of(problems: &[SetProblem]) -> Vec<String> {
+/// The set names of `problems`, in their first order.
+pub(crate) fn sets_of(problems: &[SetProblem]) -> Vec<String> {
     let mut sets: Vec<String> = Vec::new();
     for p in problems {
         if !sets.contains(&p.set) {
