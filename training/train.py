@@ -202,6 +202,8 @@ def main():
     ap.add_argument("--resume", type=Path, default=None, help="checkpoint.pt to continue from")
     ap.add_argument("--walk-channel", action="store_true",
                     help="a fourth input channel, the walk channel of walks.npy (a 3-channel checkpoint is widened, its new weights at zero)")
+    ap.add_argument("--refine", type=int, default=0,
+                    help="a full-resolution refinement of this many channels after the head (added to a checkpoint without one at zero output)")
     ap.add_argument("--max-minutes", type=float, default=0, help="stop after the epoch that ends past this (0: no limit)")
     ap.add_argument("--lr", type=float, default=None,
                     help="Adam's learning rate (default: 1e-3, the paper's; a resumed part keeps its checkpoint's)")
@@ -245,16 +247,31 @@ def main():
     if resumed is not None:
         # The architecture is the checkpoint's: a resumed run continues the same network.
         args.arch, args.base, args.stem_stride = resumed["arch"], resumed["base"], resumed["stem_stride"]
-    net = UNet(args.base, arch=args.arch, stem_stride=args.stem_stride, in_channels=in_channels).to(
-        memory_format=torch.channels_last
-    )
-    opt = torch.optim.Adam(net.parameters(), lr=args.lr if args.lr is not None else 1e-3)
+    # A checkpoint's refinement stays; --refine adds one to a checkpoint without.
+    refine = resumed.get("refine", 0) if resumed else 0
+    if args.refine and refine and args.refine != refine:
+        raise SystemExit(f"--refine {args.refine}: the checkpoint has a refinement of {refine} channels")
+    grown = bool(args.refine) and not refine
+    refine = refine or args.refine
+    net = UNet(args.base, arch=args.arch, stem_stride=args.stem_stride, in_channels=in_channels,
+               refine=refine).to(memory_format=torch.channels_last)
+    lr = args.lr if args.lr is not None else 1e-3
+    # The refinement is the optimiser's second group, so a checkpoint without one loads into
+    # the first group unchanged and the group is added after.
+    groups = [{"params": net.base_parameters()}]
+    if refine and not grown:
+        groups.append({"params": list(net.refine.parameters())})
+    opt = torch.optim.Adam(groups, lr=lr)
     if resumed is not None:
         if resumed.get("in_channels", 3) < in_channels:
             widen_input(resumed["net"], resumed["optimizer"], in_channels)
             print(f"widened the checkpoint's input to {in_channels} channels (new weights at zero)", flush=True)
-        net.load_state_dict(resumed["net"])
+        missing, unexpected = net.load_state_dict(resumed["net"], strict=not grown)
+        assert not unexpected and all(k.startswith("refine.") for k in missing), (missing, unexpected)
         opt.load_state_dict(resumed["optimizer"])
+        if grown:
+            opt.add_param_group({"params": list(net.refine.parameters()), "lr": opt.param_groups[0]["lr"]})
+            print(f"added a full-resolution refinement of {refine} channels (output unchanged at first)", flush=True)
         # The optimiser's state carries the earlier part's rate: a part without --lr goes on
         # at it (the run a longer schedule would have made), one with --lr runs at that, so a
         # schedule can lower the rate for its last epochs (each part records its rate).
@@ -317,7 +334,7 @@ def main():
         )
         checkpoint = {
             "arch": args.arch, "base": args.base, "stem_stride": args.stem_stride,
-            "in_channels": in_channels, "net": net.state_dict(), "optimizer": opt.state_dict(),
+            "in_channels": in_channels, "refine": refine, "net": net.state_dict(), "optimizer": opt.state_dict(),
             "rng": rng.bit_generator.state, "torch_rng": torch.get_rng_state(),
             "epoch": epoch, "history": history,
             "seconds": previous_seconds + time.time() - started,
@@ -354,6 +371,7 @@ def main():
         "input": f"1x{in_channels}xHxW float32 (trained at 224x224): free, occupied, start/goal discs of radius 3"
         + (", the walk channel (walks.npy / 255)" if in_channels == 4 else ""),
         "in_channels": in_channels,
+        "refine": refine,
         "dataset": {
             "path": str(args.data),
             "maps": data.index["maps"],

@@ -50,7 +50,7 @@ class UNet(nn.Module):
 
     def __init__(
         self, base: int = 16, outputs: int = 2, arch: str = "unet", stem_stride: int = 2,
-        levels: int | None = None, in_channels: int = 3,
+        levels: int | None = None, in_channels: int = 3, refine: int = 0,
     ):
         super().__init__()
         if arch not in ARCHITECTURES:
@@ -82,6 +82,18 @@ class UNet(nn.Module):
         )
         self.dec = nn.ModuleList([block(2 * c[i], c[i]) for i in range(levels - 1)])
         self.head = nn.ConvTranspose2d(c[0], outputs, stem_stride, stride=stem_stride)
+        # Optional full-resolution refinement: two 3x3 convolutions over the head's logits
+        # and the input, added to the logits. The stride-4 head places a region in 4x4
+        # blocks; this sees every cell. Its last convolution starts at zero, so a network
+        # grown from a checkpoint computes exactly the checkpoint's output at first.
+        self.refine_channels = refine
+        if refine:
+            self.refine = nn.Sequential(
+                nn.Conv2d(outputs + in_channels, refine, 3, padding=1), nn.ReLU(inplace=True),
+                nn.Conv2d(refine, outputs, 3, padding=1),
+            )
+            nn.init.zeros_(self.refine[2].weight)
+            nn.init.zeros_(self.refine[2].bias)
 
     def describe(self) -> str:
         kind = "3x3 convolutions" if self.arch == "unet" else "depthwise-separable convolutions"
@@ -89,9 +101,16 @@ class UNet(nn.Module):
             f"U-Net ({self.arch}), {kind}, stride-{self.stem_stride} stem, {self.levels} levels, "
             f"base {self.base} channels, ConvTranspose upsampling"
             + (", input with the walk channel" if self.in_channels == 4 else "")
+            + (f", a full-resolution refinement of {self.refine_channels} channels" if self.refine_channels else "")
         )
 
+    def base_parameters(self) -> list:
+        """The parameters of the network without the refinement, in registration order (the
+        optimiser's first group, as a checkpoint without refinement has it)."""
+        return [p for name, p in self.named_parameters() if not name.startswith("refine.")]
+
     def forward(self, x: torch.Tensor) -> torch.Tensor:
+        inputs = x
         x = self.stem(x)
         skips = []
         for i, block in enumerate(self.enc):
@@ -103,7 +122,10 @@ class UNet(nn.Module):
         for i in reversed(range(self.levels - 1)):
             x = self.up[i](x)
             x = self.dec[i](torch.cat([x, skips[i]], dim=1))
-        return self.head(x)
+        logits = self.head(x)
+        if self.refine_channels:
+            logits = logits + self.refine(torch.cat([logits, inputs], dim=1))
+        return logits
 
 
 def widen_input(net_state: dict, optimizer_state: dict, channels: int) -> None:
