@@ -176,10 +176,14 @@ pub fn large_family_problems(
         .collect()
 }
 
+/// The city of a Moving AI map file (`Boston_0_256.map` → `Boston`).
+pub fn city_of_file(file: &str) -> &str {
+    file.split('_').next().unwrap_or(file)
+}
+
 /// The evaluation city `held_out_sample` crops for `seed` (`Boston`, `Paris`).
 pub fn city_name(seed: u64) -> &'static str {
-    let file = EVAL_CITIES[seed as usize % EVAL_CITIES.len()];
-    file.split('_').next().unwrap_or(file)
+    city_of_file(EVAL_CITIES[seed as usize % EVAL_CITIES.len()])
 }
 
 /// A larger held-out sample of every fixture density and every evaluation family, drawn

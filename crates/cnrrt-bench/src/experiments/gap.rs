@@ -10,7 +10,7 @@
 use super::Failure;
 use super::guidance::{outcome, paired_gap, sets_of};
 use crate::reliability::{
-    EVAL_CITIES, MaskSource, ReliabilityResult, Variant, held_out_sample, recall_of,
+    EVAL_CITIES, MaskSource, ReliabilityResult, Variant, city_of_file, held_out_sample, recall_of,
     run_reliability,
 };
 use crate::report::{fmt_value, provenance, save};
@@ -19,7 +19,8 @@ use std::fmt::Write as _;
 use std::path::PathBuf;
 
 /// The first seed of the sample: past every seed range the project draws elsewhere (the
-/// dataset's 10 000–12 499, the tuning collection's 50 000–76 999, `large-896`'s 86 000+).
+/// dataset's 10 000–12 499, the tuning collection's 50 000–76 999, `large-896`'s 86 000+),
+/// and below `scripts/region_walk_probe.py`'s 91 001 for up to 1 000 maps per set.
 pub const FIRST_SEED: u64 = 90_000;
 
 /// The command line of `cnrrt-bench gap`.
@@ -35,10 +36,10 @@ pub struct GapArgs {
     )]
     pub models: Vec<PathBuf>,
     /// Maps per density and per family.
-    #[arg(long, default_value_t = 100)]
+    #[arg(long, default_value_t = 200)]
     pub maps: usize,
     /// Seeds per problem.
-    #[arg(long, default_value_t = 10)]
+    #[arg(long, default_value_t = 20)]
     pub seeds: u64,
     /// The seed of each set's first map (the sample must not meet a seed used elsewhere).
     #[arg(long, default_value_t = FIRST_SEED)]
@@ -52,9 +53,9 @@ pub struct GapArgs {
     pub out: PathBuf,
 }
 
-/// The extra set that holds the city crops of `file` (`city-crop (Boston)`).
-fn city_set(file: &str) -> String {
-    format!("city-crop ({})", file.split('_').next().unwrap_or(file))
+/// The extra set that holds the city crops of `city` (`city-crop (Boston)`).
+fn city_set(city: &str) -> String {
+    format!("city-crop ({city})")
 }
 
 /// `result` with every city crop's runs and coverage also filed under its city's set, so
@@ -62,7 +63,7 @@ fn city_set(file: &str) -> String {
 fn with_city_sets(mut result: ReliabilityResult) -> ReliabilityResult {
     let city_of = |problem: &str| {
         let city = problem.strip_prefix("city-crop/")?.split('/').next()?;
-        Some(format!("city-crop ({city})"))
+        Some(city_set(city))
     };
     let runs: Vec<_> = (result.runs.iter())
         .filter_map(|r| city_of(&r.problem).map(|set| (set, r)))
@@ -160,7 +161,7 @@ pub fn gap(args: GapArgs) -> Result<(), Failure> {
     // The label run needs no model; any loaded predictor serves the call.
     let label = with_city_sets(run(&Predictor::load(&args.models[0])?, MaskSource::Label)?);
     let mut sets = sets_of(&problems);
-    sets.extend(EVAL_CITIES.iter().map(|file| city_set(file)));
+    sets.extend(EVAL_CITIES.iter().map(|file| city_set(city_of_file(file))));
     let model = &results[0];
     let models: Vec<String> = args
         .models
