@@ -320,6 +320,47 @@ def after_inference_part(root: Path, rounds: int) -> str:
 
 
 # ---------------------------------------------------------------------------------------------
+# (f) the same call with and without inference
+
+
+def mask_part(root: Path, repeats: int, profiles: Sequence[str]) -> str:
+    """Convex-Neural RRT*'s overhead on the fixtures with the model and with the LTA* label
+    given as `mask` (no inference), the call written out in the timed line (no lambda)."""
+    scenarios = json.loads((root / "fixtures" / "maps" / "scenarios.json").read_text())
+    model = cnrrt.Model()
+    clock = time.perf_counter_ns
+    by: Dict[Tuple[str, str, str], List[float]] = {}
+    for s in scenarios:
+        m = cnrrt.Map(f"fixtures/maps/{s['map']}", s["margin"])
+        start, goal = s["start"], s["goal"]
+        label = m.lta_star(start, goal).waypoint_mask
+        plan = m.plan
+        for source, guidance in (("model", {"model": model}), ("label as mask", {"mask": label})):
+            for profile in profiles:
+                plan(start, goal, "convex-neural-rrt-star", 1, profile=profile, **guidance)  # warm-up
+                over = []
+                for _ in range(repeats):
+                    t0 = clock()
+                    r = plan(start, goal, "convex-neural-rrt-star", 1, profile=profile, **guidance)
+                    t1 = clock()
+                    over.append((t1 - t0) * NS - r.call_time)
+                by.setdefault((s["density"], profile, source), []).append(median(over))
+    rows = [[d, p, src, us(median(v))] for (d, p, src), v in by.items()]
+    extra = [median(by[(d, p, "model")]) - median(by[(d, p, "label as mask")]) for (d, p, src) in by if src == "model"]
+    return "\n\n".join(
+        [
+            f"### (f) With and without inference ({len(scenarios)} fixture maps, {repeats} calls each after "
+            "one warm-up, seed 1; medians over the maps of each density)",
+            table(["density", "profile", "region", "overhead (us)"], rows),
+            "The same planner and query, the region from the model or the LTA* label passed as `mask` "
+            "(converted from its NumPy array inside the timed call, so the mask rows do more binding work). "
+            f"With the model the overhead is {us(min(extra))}–{us(max(extra))} us higher per density and "
+            "profile, for the same binding code: the cost follows the inference, as in part (d).",
+        ]
+    )
+
+
+# ---------------------------------------------------------------------------------------------
 # (e) a Python loop against the same loop in Rust
 
 
@@ -461,7 +502,7 @@ def main() -> int:
     p.add_argument("--after-rounds", type=int, default=300, help="rounds of (d)")
     p.add_argument("--loop-queries", type=int, default=50, help="queries of (e)")
     p.add_argument("--loop-rounds", type=int, default=7, help="rounds of each loop in (e)")
-    p.add_argument("--skip", default="", help="parts to skip, e.g. b,c")
+    p.add_argument("--skip", default="", help="parts to skip, e.g. b,c (f uses --repeats and --profiles)")
     args = p.parse_args()
 
     root = find_root(args.root)
@@ -502,6 +543,7 @@ def main() -> int:
         ("c", lambda: gil_part(root, args.gil_map, args.gil_queries, args.threads, args.gil_planner, args.gil_profile, args.rounds)),
         ("d", lambda: after_inference_part(root, args.after_rounds)),
         ("e", lambda: loop_part(root, args.gil_map, args.loop_queries, args.loop_rounds, profiles)[0]),
+        ("f", lambda: mask_part(root, args.repeats, profiles)),
     ):
         if name in skip:
             continue
