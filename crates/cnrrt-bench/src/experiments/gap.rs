@@ -337,4 +337,61 @@ mod tests {
             }
         }
     }
+
+    #[test]
+    fn a_city_crop_is_also_filed_under_its_city_and_counted_once_per_set() {
+        use crate::reliability::{Coverage, ReliabilityRun};
+        let run = |set: &str, problem: &str, seed: u64, success: bool| ReliabilityRun {
+            set: set.into(),
+            problem: problem.into(),
+            variant: "v".into(),
+            seed,
+            success,
+            valid: true,
+            ratio: None,
+            smoothness: None,
+            time_s: 0.0,
+            inference_s: None,
+        };
+        let cover = |set: &str, problem: &str, covered| Coverage {
+            set: set.into(),
+            problem: problem.into(),
+            covered,
+            waypoints: 4,
+        };
+        let result = with_city_sets(ReliabilityResult {
+            runs: vec![
+                run("city-crop", "city-crop/Boston/1", 0, true),
+                run("city-crop", "city-crop/Paris/2", 0, false),
+                run("maze", "maze/1", 0, true),
+            ],
+            coverage: vec![
+                cover("city-crop", "city-crop/Boston/1", 4),
+                cover("city-crop", "city-crop/Paris/2", 2),
+                cover("maze", "maze/1", 3),
+            ],
+            optimum: Vec::new(),
+        });
+        let in_set = |set: &str| result.runs.iter().filter(|r| r.set == set).count();
+        assert_eq!(
+            [
+                in_set("city-crop"),
+                in_set("city-crop (Boston)"),
+                in_set("city-crop (Paris)")
+            ],
+            [2, 1, 1]
+        );
+        assert_eq!(in_set("maze"), 1);
+        assert_eq!(result.runs.len(), 5);
+        assert_eq!(
+            recall_of(&result.coverage, |c| c.set == "city-crop"),
+            Some(0.75)
+        );
+        assert_eq!(
+            recall_of(&result.coverage, |c| c.set == "city-crop (Paris)"),
+            Some(0.5)
+        );
+        let (success, _) = outcome(&result, "v", |s| s == "city-crop (Boston)");
+        assert_eq!(success, 1.0);
+    }
 }
