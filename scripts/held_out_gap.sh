@@ -12,27 +12,36 @@ py=${PY:-.venv/bin/python} # PY: a Python with training/requirements.lock instal
 cargo build --release -p cnrrt-bench -p cnrrt-cli
 source scripts/datasets.sh
 dataset_three_scales target/dataset
+# A dataset written before walks.npy existed is written again.
+[ -f target/dataset/walks.npy ] || { rm -f target/dataset/index.json; dataset_three_scales target/dataset; }
 write_dataset target/dataset-boston "$cities_three_scales,fixtures/movingai/Boston_0_256.map"
 checkpoint=fixtures/models/checkpoint.pt
 # The shipped weights at the offsets that cover 95 and 99 % of the validation waypoints, and
-# at offset 0 (the shipped export covers 98 %).
+# at offset 0 (the shipped export covers 98 %): the exports of scripts/lower_rate.sh, made
+# here (no epoch trained) only where that script has not left them.
 for target in 95 99; do
+    [ -f target/candidates/walk-lr-$target/guidance.onnx ] && continue
     mkdir -p target/candidates/walk-lr-$target
     $py training/train.py --data target/dataset --out target/candidates/walk-lr-$target \
         --resume $checkpoint --epochs 26 --corner-weight 1 --recall-target 0.$target \
         | tee target/candidates/walk-lr-$target/train.log
 done
-mkdir -p target/candidates/walk-lr
-$py training/train.py --data target/dataset --out target/candidates/walk-lr \
-    --resume $checkpoint --epochs 26 --corner-weight 1 | tee target/candidates/walk-lr/train.log
+if [ ! -f target/candidates/walk-lr/guidance.onnx ]; then
+    mkdir -p target/candidates/walk-lr
+    $py training/train.py --data target/dataset --out target/candidates/walk-lr \
+        --resume $checkpoint --epochs 26 --corner-weight 1 | tee target/candidates/walk-lr/train.log
+fi
 # Four more epochs at 3e-4, on each dataset, and with a full-resolution refinement of 8
-# channels (about 30 minutes), exported at validation recall 0.98.
+# channels (about 22 minutes), exported at validation recall 0.98.
 for name in epochs-30:target/dataset:0 boston-30:target/dataset-boston:0 refine-30:target/dataset:8; do
     IFS=: read -r candidate data refine <<<"$name"
     out=target/candidates/$candidate
     mkdir -p "$out"
     $py training/train.py --data "$data" --out "$out" --resume $checkpoint --walk-channel \
         --refine "$refine" --epochs 30 --corner-weight 1 --lr 3e-4 --recall-target 0.98 | tee "$out/train.log"
+    # The candidate's card (its training history, validation and test metrics) is kept.
+    mkdir -p docs/results/gap-wide/candidates
+    cp "$out/guidance.json" "docs/results/gap-wide/candidates/$candidate.json"
 done
 target/release/cnrrt-bench guidance \
     --models fixtures/models/guidance.onnx,target/candidates/epochs-30/guidance.onnx,target/candidates/boston-30/guidance.onnx,target/candidates/refine-30/guidance.onnx \

@@ -251,7 +251,8 @@ def main():
     refine = resumed.get("refine", 0) if resumed else 0
     if args.refine and refine and args.refine != refine:
         raise SystemExit(f"--refine {args.refine}: the checkpoint has a refinement of {refine} channels")
-    grown = bool(args.refine) and not refine
+    # Grown: a checkpoint without a refinement gets one (a fresh run builds it from the start).
+    grown = bool(args.refine) and not refine and resumed is not None
     refine = refine or args.refine
     net = UNet(args.base, arch=args.arch, stem_stride=args.stem_stride, in_channels=in_channels,
                refine=refine).to(memory_format=torch.channels_last)

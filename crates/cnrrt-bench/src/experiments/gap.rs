@@ -53,6 +53,12 @@ pub struct GapArgs {
     pub out: PathBuf,
 }
 
+/// A share as points, with a value that rounds to zero printed as `+0.0`, never `-0.0`.
+fn points(share: f64) -> f64 {
+    let p = 100.0 * share;
+    if p.abs() < 0.05 { 0.0 } else { p }
+}
+
 /// The extra set that holds the city crops of `city` (`city-crop (Boston)`).
 fn city_set(city: &str) -> String {
     format!("city-crop ({city})")
@@ -232,7 +238,7 @@ pub fn gap(args: GapArgs) -> Result<(), Failure> {
         };
         let (covered, missed) = (part(&model_covered), part(&model_missed));
         let cell = |p: Option<(f64, usize)>| match p {
-            Some((gap, count)) => format!("{:+.1} ({count})", 100.0 * gap),
+            Some((gap, count)) => format!("{:+.1} ({count})", points(gap)),
             None => "– (0)".to_string(),
         };
         writeln!(
@@ -241,7 +247,7 @@ pub fn gap(args: GapArgs) -> Result<(), Failure> {
             fmt_value(recall, 3),
             100.0 * with_model,
             100.0 * with_label,
-            100.0 * gap,
+            points(gap),
             fmt_value(half_width.map(|h| 100.0 * h), 1),
             cell(covered),
             cell(missed),
@@ -279,7 +285,7 @@ pub fn gap(args: GapArgs) -> Result<(), Failure> {
                     md,
                     " {} / {:+.1} ± {} |",
                     fmt_value(recall, 3),
-                    100.0 * gap,
+                    points(gap),
                     fmt_value(half_width.map(|h| 100.0 * h), 1)
                 )?;
             }
