@@ -12,8 +12,6 @@ py=${PY:-.venv/bin/python} # PY: a Python with training/requirements.lock instal
 cargo build --release -p cnrrt-bench -p cnrrt-cli
 source scripts/datasets.sh
 dataset_three_scales target/dataset
-# A dataset written before walks.npy existed is written again.
-[ -f target/dataset/walks.npy ] || { rm -f target/dataset/index.json; dataset_three_scales target/dataset; }
 write_dataset target/dataset-boston "$cities_three_scales,fixtures/movingai/Boston_0_256.map"
 checkpoint=fixtures/models/checkpoint.pt
 # The shipped weights at the offsets that cover 95 and 99 % of the validation waypoints, and

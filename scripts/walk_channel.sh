@@ -9,8 +9,6 @@ py=${PY:-.venv/bin/python} # PY: a Python with training/requirements.lock instal
 cargo build --release -p cnrrt-bench -p cnrrt-cli
 source scripts/datasets.sh
 dataset_three_scales target/dataset
-# A dataset written before walks.npy existed is written again.
-[ -f target/dataset/walks.npy ] || { rm -f target/dataset/index.json; dataset_three_scales target/dataset; }
 mkdir -p target/candidates/walk-22 target/models
 git show 714fcea:fixtures/models/checkpoint.pt > target/candidates/third-model.pt
 git show 714fcea:fixtures/models/guidance.onnx > target/models/three-channel.onnx

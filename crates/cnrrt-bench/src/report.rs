@@ -57,6 +57,21 @@ pub fn fmt_value(v: Option<f64>, digits: usize) -> String {
     v.map_or("–".into(), |v| format!("{v:.digits$}"))
 }
 
+/// A share (a difference of success rates, say) as signed points with one decimal; a value
+/// that rounds to zero prints as `+0.0`, never `-0.0`.
+///
+/// ```
+/// use cnrrt_bench::report::fmt_points;
+/// assert_eq!(fmt_points(-0.0284), "-2.8");
+/// assert_eq!(fmt_points(-1e-18), "+0.0");
+/// assert_eq!(fmt_points(0.009), "+0.9");
+/// ```
+pub fn fmt_points(share: f64) -> String {
+    let points = 100.0 * share;
+    let points = if points.abs() < 0.05 { 0.0 } else { points };
+    format!("{points:+.1}")
+}
+
 /// A report file that could not be written.
 #[derive(Debug, thiserror::Error)]
 #[error("cannot write {}: {source}", path.display())]

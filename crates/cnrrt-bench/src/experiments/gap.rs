@@ -13,7 +13,7 @@ use crate::reliability::{
     EVAL_CITIES, MaskSource, ReliabilityResult, Variant, city_of_file, held_out_sample, recall_of,
     run_reliability,
 };
-use crate::report::{fmt_value, provenance, save};
+use crate::report::{fmt_points, fmt_value, provenance, save};
 use cnrrt::{PlannerKind, Predictor, Profile};
 use std::fmt::Write as _;
 use std::path::PathBuf;
@@ -51,12 +51,6 @@ pub struct GapArgs {
     /// Output folder for gap.md and gap.json.
     #[arg(long, default_value = "docs/results/gap-wide")]
     pub out: PathBuf,
-}
-
-/// A share as points, with a value that rounds to zero printed as `+0.0`, never `-0.0`.
-fn points(share: f64) -> f64 {
-    let p = 100.0 * share;
-    if p.abs() < 0.05 { 0.0 } else { p }
 }
 
 /// The extra set that holds the city crops of `city` (`city-crop (Boston)`).
@@ -238,16 +232,16 @@ pub fn gap(args: GapArgs) -> Result<(), Failure> {
         };
         let (covered, missed) = (part(&model_covered), part(&model_missed));
         let cell = |p: Option<(f64, usize)>| match p {
-            Some((gap, count)) => format!("{:+.1} ({count})", points(gap)),
+            Some((gap, count)) => format!("{} ({count})", fmt_points(gap)),
             None => "– (0)".to_string(),
         };
         writeln!(
             md,
-            "| {set} | {} | {:.1}% | {:.1}% | {:+.1} | {} | {count} ({pairs}) | {} | {} |",
+            "| {set} | {} | {:.1}% | {:.1}% | {} | {} | {count} ({pairs}) | {} | {} |",
             fmt_value(recall, 3),
             100.0 * with_model,
             100.0 * with_label,
-            points(gap),
+            fmt_points(gap),
             fmt_value(half_width.map(|h| 100.0 * h), 1),
             cell(covered),
             cell(missed),
@@ -283,9 +277,9 @@ pub fn gap(args: GapArgs) -> Result<(), Failure> {
                 let (gap, half_width, _, _) = paired_gap(result, &label, &variant.label, here);
                 write!(
                     md,
-                    " {} / {:+.1} ± {} |",
+                    " {} / {} ± {} |",
                     fmt_value(recall, 3),
-                    points(gap),
+                    fmt_points(gap),
                     fmt_value(half_width.map(|h| 100.0 * h), 1)
                 )?;
             }

@@ -10,7 +10,7 @@ use crate::reliability::{
     Collection, MaskSource, ReliabilityResult, SetProblem, Variant, collection_problems, median,
     recall_of, run_reliability,
 };
-use crate::report::{fmt_value, provenance, save};
+use crate::report::{fmt_points, fmt_value, provenance, save};
 use cnrrt::{FramePolicy, PlannerKind, Predictor, Profile};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -510,11 +510,11 @@ pub fn guidance(args: GuidanceArgs) -> Result<(), Failure> {
             paired_gap(model_result, &label, &label_of(Profile::Paper), here);
         writeln!(
             md,
-            "| {set} | {} | {:.1}% | {:.1}% | {:+.1} | {} | {problems} ({pairs}) | {:.1}% | {:.1}% |",
+            "| {set} | {} | {:.1}% | {:.1}% | {} | {} | {problems} ({pairs}) | {:.1}% | {:.1}% |",
             fmt_value(recall_of(&model_result.coverage, |c| &c.set == set), 3),
             100.0 * pm,
             100.0 * pla,
-            100.0 * gap,
+            fmt_points(gap),
             fmt_value(half_width.map(|h| 100.0 * h), 1),
             100.0 * qm,
             100.0 * qla,
