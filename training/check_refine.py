@@ -3,7 +3,7 @@ grown network computes exactly what the checkpoint's did, Adam resumes on the ch
 group and trains the refinement as a second group, and a step moves the refinement. Needs
 only torch; exits non-zero on a mismatch.
 
-    /work/trainenv/bin/python training/check_refine.py   # any Python with torch
+    python training/check_refine.py   # a Python with training/requirements.lock installed
 """
 
 import sys
