@@ -195,8 +195,10 @@ class Model:
     Python executable and up to four folders above it, or in the checkout the package was
     built from. ``Model(path)`` loads that file. ``frame`` says how a map larger than 224
     cells a side is shown to the model: ``"squash"`` (the default), ``"native"``,
-    ``"native:N"``, or ``"auto"`` (squash up to 512 a side, native up to 1024 above;
-    ``"auto:S"`` squashes up to S).
+    ``"native:N"``, ``"auto"`` (squash up to 512 a side, native up to 1024 above;
+    ``"auto:S"`` squashes up to S), or ``"walk"`` (native up to 1024 when the query's
+    shortest walks run in a narrow band, as through a maze, squashed otherwise; ``"walk:N:B"``
+    up to N a side and a band of B cells).
 
     A file is loaded once per process; later ``Model`` objects and ``plan`` calls on the same
     file share it. Raises ``ModelError`` when no model is found or it cannot be loaded.
@@ -213,7 +215,7 @@ class Model:
     @property
     def frame(self) -> str:
         """How maps larger than 224 cells a side are framed: ``"squash"``, ``"native:N"`` or
-        ``"auto:S"`` / ``"auto:S:N"``."""
+        ``"auto:S"`` / ``"auto:S:N"`` or ``"walk"`` / ``"walk:N"`` / ``"walk:N:B"``."""
     def __repr__(self) -> str: ...
 
 class PlanResult:

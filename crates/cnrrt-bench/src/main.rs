@@ -156,6 +156,9 @@ enum Command {
     /// The model's paper-profile gap to the LTA* label on a larger held-out sample of every
     /// density and family, drawn from fresh seeds (gap.md and gap.json).
     Gap(experiments::gap::GapArgs),
+    /// Frame policies for maps larger than 224 on the tuning, evaluation or a held-out set of
+    /// large maps (frames-{sets}.md and .json).
+    Frames(experiments::frames::FramesArgs),
     /// Loads a model and times its first two inferences in this fresh process (JSON on
     /// stdout; run by `guidance`).
     FirstInference {
@@ -272,6 +275,7 @@ fn execute(cli: Cli) -> Result<(), Failure> {
         Command::Reliability(args) => experiments::reliability::reliability(args),
         Command::Guidance(args) => experiments::guidance::guidance(args),
         Command::Gap(args) => experiments::gap::gap(args),
+        Command::Frames(args) => experiments::frames::frames(args),
         Command::FirstInference { model } => {
             let figures = experiments::guidance::first_inference(&model)?;
             println!("{}", serde_json::to_string(&figures)?);

@@ -33,7 +33,9 @@ pub struct PlanArgs {
     pub model: Option<PathBuf>,
     /// How the model sees a map larger than 224 cells a side: squash (default: downscaled
     /// to 224), native (the map's own resolution, up to 1024 a side), native:N (up to N), or
-    /// auto (squash up to 512 a side, native above; auto:S squashes up to S).
+    /// auto (squash up to 512 a side, native above; auto:S squashes up to S), or walk (native
+    /// when the query's shortest walks run in a band of at most 30 cells, as through a maze,
+    /// squash otherwise; walk:N:B up to N a side with a band of B).
     #[arg(long)]
     pub frame: Option<String>,
     /// practical (default: budgets that follow the map, the completeness share, path

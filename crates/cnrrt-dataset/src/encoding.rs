@@ -76,9 +76,31 @@ pub const WALK_SCALE: u32 = 16;
 /// assert_eq!((q[4], q[6]), (0, 0)); // occupied
 /// ```
 pub fn walk_channel(grid: &OccupancyGrid, start: &Point, goal: &Point) -> Vec<u8> {
+    walk_channel_and_steps(grid, start, goal).0
+}
+
+/// [`walk_channel`] and the fewest start–goal steps it measures detours from (`None` when
+/// no walk joins them or either lies outside the map): a cell's byte is 255 exactly when it
+/// lies on a walk of that many steps. The predictor's `walk` frame policy reads both
+/// (`cnrrt_predict::FramePolicy::Walk`).
+///
+/// ```
+/// use cnrrt_core::Point;
+/// use cnrrt_dataset::{walk_channel, walk_channel_and_steps};
+/// use cnrrt_grid::OccupancyGrid;
+/// let g = OccupancyGrid::from_ascii("....\n#.##").unwrap();
+/// let (s, t) = (Point::new(0.0, 0.0), Point::new(3.0, 0.0));
+/// let (channel, steps) = walk_channel_and_steps(&g, &s, &t);
+/// assert_eq!((channel, steps), (walk_channel(&g, &s, &t), Some(3)));
+/// ```
+pub fn walk_channel_and_steps(
+    grid: &OccupancyGrid,
+    start: &Point,
+    goal: &Point,
+) -> (Vec<u8>, Option<u32>) {
     let n = grid.width() * grid.height();
     let (Some(s), Some(g)) = (grid.cell_of(start), grid.cell_of(goal)) else {
-        return vec![0; n];
+        return (vec![0; n], None);
     };
     let (from_start, from_goal) = (grid_step_field(grid, s), grid_step_field(grid, g));
     // The sum of two reached counts fits below UNREACHED. An occupied start or goal begins
@@ -93,9 +115,9 @@ pub fn walk_channel(grid: &OccupancyGrid, start: &Point, goal: &Point) -> Vec<u8
     }
     let best = through.iter().copied().min().unwrap_or(UNREACHED);
     if best == UNREACHED {
-        return vec![0; n];
+        return (vec![0; n], None);
     }
-    through
+    let channel = through
         .into_iter()
         .map(|t| {
             if t == UNREACHED {
@@ -106,7 +128,8 @@ pub fn walk_channel(grid: &OccupancyGrid, start: &Point, goal: &Point) -> Vec<u8
                 ((255 * WALK_SCALE + d / 2) / d) as u8
             }
         })
-        .collect()
+        .collect();
+    (channel, Some(best))
 }
 
 /// The walk encoding of a query: [`encode_input`]'s three channels, then the walk channel

@@ -25,7 +25,8 @@ pub use build::{
 };
 pub use encoding::{
     CHANNELS, ENDPOINT_RADIUS, PATH_RADIUS, WALK_CHANNELS, WALK_SCALE, WAYPOINT_RADIUS,
-    encode_input, encode_input_with_walk, path_mask, walk_channel, waypoint_mask,
+    encode_input, encode_input_with_walk, path_mask, walk_channel, walk_channel_and_steps,
+    waypoint_mask,
 };
 #[cfg(feature = "progress")]
 pub use progress::progress_bar;

@@ -3,6 +3,10 @@ use crate::MODEL_SIDE;
 use cnrrt_core::Point;
 use cnrrt_grid::OccupancyGrid;
 
+/// The widest average band of shortest walks, in cells, that [`FramePolicy::WALK`] runs
+/// natively (docs/decisions.md, "Maps of any size", for how it was chosen).
+pub const WALK_BAND: u32 = 30;
+
 /// Frame sides other than 224 are multiples of this: the networks `training/train.py` makes
 /// downsample by 32 in all (a stride-2 stem and four poolings, or a stride-4 stem and three).
 pub const FRAME_STEP: usize = 32;
@@ -42,6 +46,21 @@ pub enum FramePolicy {
         /// The native frame's largest side.
         max_side: usize,
     },
+    /// By the query: [`FramePolicy::Native`] up to `max_side` when the start–goal walk is
+    /// channelled, [`FramePolicy::Squash`] otherwise. Channelled: the cells on some shortest
+    /// 4-connected walk through free cells (the walk channel's peak,
+    /// [`cnrrt_dataset::walk_channel_and_steps`]) number at most `band` times the walk's
+    /// steps, so its band averages at most `band` cells across. In a maze or behind doors the
+    /// walk channel then traces the route, and the network reads the local detail along it
+    /// at full resolution; in open space, as on street maps, many walks tie across a wide
+    /// band, the route depends on what lies beyond the network's view, and the squashed frame
+    /// keeps the whole map in that view (docs/decisions.md, "Maps of any size").
+    Walk {
+        /// The native frame's largest side.
+        max_side: usize,
+        /// The widest average band, in cells, still run natively.
+        band: u32,
+    },
 }
 
 impl Default for FramePolicy {
@@ -64,7 +83,16 @@ impl FramePolicy {
         max_side: 1024,
     };
 
-    /// The plain policy this one applies to a map whose longest side is `longest`.
+    /// [`FramePolicy::Walk`] up to 1024 a side with a band of [`WALK_BAND`] cells (what
+    /// `walk` parses to).
+    pub const WALK: FramePolicy = FramePolicy::Walk {
+        max_side: 1024,
+        band: WALK_BAND,
+    };
+
+    /// The plain policy this one applies to a map whose longest side is `longest`, before a
+    /// query is known ([`FramePolicy::Walk`] squashes then; [`ModelFrame::for_query`]
+    /// decides with the query).
     ///
     /// ```
     /// use cnrrt_predict::FramePolicy;
@@ -78,7 +106,7 @@ impl FramePolicy {
                 squash_up_to,
                 max_side,
             } if longest > squash_up_to => FramePolicy::Native { max_side },
-            FramePolicy::BySize { .. } => FramePolicy::Squash,
+            FramePolicy::BySize { .. } | FramePolicy::Walk { .. } => FramePolicy::Squash,
             plain => plain,
         }
     }
@@ -97,6 +125,15 @@ impl std::fmt::Display for FramePolicy {
                 squash_up_to,
                 max_side,
             } => write!(f, "auto:{squash_up_to}:{max_side}"),
+            FramePolicy::Walk {
+                max_side: 1024,
+                band: WALK_BAND,
+            } => f.write_str("walk"),
+            FramePolicy::Walk {
+                max_side,
+                band: WALK_BAND,
+            } => write!(f, "walk:{max_side}"),
+            FramePolicy::Walk { max_side, band } => write!(f, "walk:{max_side}:{band}"),
         }
     }
 }
@@ -104,21 +141,25 @@ impl std::fmt::Display for FramePolicy {
 impl std::str::FromStr for FramePolicy {
     type Err = String;
     /// `squash`, `native` (up to 1024), `native:N`, `auto` (squash up to 512, native up to
-    /// 1024 above), `auto:S` (squash up to S) or `auto:S:N`.
+    /// 1024 above), `auto:S` (squash up to S), `auto:S:N`, `walk` (native up to 1024 when the
+    /// query's shortest walks run in a band of at most 30 cells, squash otherwise), `walk:N`
+    /// or `walk:N:B` (a band of up to B cells).
     ///
     /// ```
     /// use cnrrt_predict::FramePolicy;
-    /// for text in ["squash", "native:512", "auto:512", "auto:300:768"] {
+    /// for text in ["squash", "native:512", "auto:512", "auto:300:768", "walk:512:20"] {
     ///     assert_eq!(text.parse::<FramePolicy>().unwrap().to_string(), text);
     /// }
     /// assert_eq!("auto".parse::<FramePolicy>(), Ok(FramePolicy::AUTO));
+    /// assert_eq!("walk".parse::<FramePolicy>(), Ok(FramePolicy::WALK));
     /// assert!("auto:100".parse::<FramePolicy>().is_err());
     /// ```
     fn from_str(s: &str) -> Result<Self, String> {
         let bad = || {
             format!(
-                "unknown frame policy {s:?}; expected squash, native, native:N, auto, auto:S or \
-                 auto:S:N (S and N >= 224)"
+                "unknown frame policy {s:?}; expected squash, native, native:N, auto, auto:S, \
+                 auto:S:N, walk, walk:N or walk:N:B (S and N >= 224, B a whole number of \
+                 cells)"
             )
         };
         let side = |n: &str| n.parse::<usize>().ok().filter(|&n| n >= MODEL_SIDE);
@@ -141,6 +182,17 @@ impl std::str::FromStr for FramePolicy {
                     squash_up_to,
                     max_side,
                 }),
+                _ => Err(bad()),
+            },
+            ["walk"] => Ok(FramePolicy::WALK),
+            ["walk", n] => side(n)
+                .map(|max_side| FramePolicy::Walk {
+                    max_side,
+                    band: WALK_BAND,
+                })
+                .ok_or_else(bad),
+            ["walk", n, b] => match (side(n), b.parse::<u32>().ok()) {
+                (Some(max_side), Some(band)) => Ok(FramePolicy::Walk { max_side, band }),
                 _ => Err(bad()),
             },
             _ => Err(bad()),
@@ -191,8 +243,8 @@ impl ModelFrame {
     pub fn with_policy(width: usize, height: usize, policy: FramePolicy) -> Self {
         let longest = width.max(height) as f64;
         match policy.for_side(width.max(height)) {
-            // `for_side` never returns `BySize`.
-            FramePolicy::Squash | FramePolicy::BySize { .. } => Self {
+            // `for_side` never returns `BySize` or `Walk`.
+            FramePolicy::Squash | FramePolicy::BySize { .. } | FramePolicy::Walk { .. } => Self {
                 width,
                 height,
                 scale: (longest / MODEL_SIDE as f64).max(1.0),
@@ -214,6 +266,71 @@ impl ModelFrame {
                     frame_height: side(height).clamp(MODEL_SIDE, max_side),
                 }
             }
+        }
+    }
+
+    /// The frame `policy` gives the query from `start` to `goal` on `grid` (the planning
+    /// grid): [`Self::with_policy`], except that [`FramePolicy::Walk`] reads the query's walk
+    /// channel ([`cnrrt_dataset::walk_channel_and_steps`]) and decides by
+    /// [`Self::for_walk`].
+    ///
+    /// ```
+    /// use cnrrt_core::Point;
+    /// use cnrrt_grid::OccupancyGrid;
+    /// use cnrrt_predict::{FramePolicy, ModelFrame};
+    /// // A 448-cell map of walls 8 cells apart, open at alternate ends: one corridor
+    /// // winds from top to bottom, a band one walk wide, so it runs natively.
+    /// let maze = OccupancyGrid::from_fn(448, 448, |r, c| {
+    ///     r % 8 == 7 && if r % 16 == 7 { c < 440 } else { c > 7 }
+    /// })
+    /// .unwrap();
+    /// let (s, g) = (Point::new(2.0, 2.0), Point::new(2.0, 445.0));
+    /// let frame = ModelFrame::for_query(&maze, &s, &g, FramePolicy::WALK);
+    /// assert_eq!((frame.frame_width(), frame.scale()), (448, 1.0));
+    /// // Across open ground, every monotone staircase is a shortest walk: squash.
+    /// let open = OccupancyGrid::new(448, 448).unwrap();
+    /// let frame = ModelFrame::for_query(&open, &s, &Point::new(445.0, 445.0), FramePolicy::WALK);
+    /// assert_eq!((frame.frame_width(), frame.scale()), (224, 2.0));
+    /// ```
+    pub fn for_query(
+        grid: &OccupancyGrid,
+        start: &Point,
+        goal: &Point,
+        policy: FramePolicy,
+    ) -> Self {
+        let (width, height) = (grid.width(), grid.height());
+        match policy {
+            FramePolicy::Walk { .. } if width.max(height) > MODEL_SIDE => {
+                let (walk, steps) = cnrrt_dataset::walk_channel_and_steps(grid, start, goal);
+                Self::for_walk(width, height, policy, &walk, steps)
+            }
+            _ => Self::with_policy(width, height, policy),
+        }
+    }
+
+    /// The frame `policy` gives a `width × height` map whose query has the walk channel
+    /// `walk` and the fewest start–goal steps `steps` (both from
+    /// [`cnrrt_dataset::walk_channel_and_steps`]): for [`FramePolicy::Walk`], native when
+    /// the cells at the channel's peak (255: on some shortest walk) number at most `band`
+    /// × `steps`, squashed otherwise, and squashed when no walk joins start and goal; other
+    /// policies ignore the walk. The predictor computes the channel once for both this and
+    /// the model's input.
+    pub fn for_walk(
+        width: usize,
+        height: usize,
+        policy: FramePolicy,
+        walk: &[u8],
+        steps: Option<u32>,
+    ) -> Self {
+        let FramePolicy::Walk { max_side, band } = policy else {
+            return Self::with_policy(width, height, policy);
+        };
+        let on_shortest = walk.iter().filter(|&&b| b == u8::MAX).count() as u64;
+        match steps {
+            Some(steps) if on_shortest <= u64::from(band) * u64::from(steps.max(1)) => {
+                Self::with_policy(width, height, FramePolicy::Native { max_side })
+            }
+            _ => Self::with_policy(width, height, FramePolicy::Squash),
         }
     }
 
@@ -447,6 +564,127 @@ mod tests {
                     "grid at {w}x{h}, cell {k}"
                 );
             }
+        }
+    }
+
+    #[test]
+    fn walk_runs_natively_exactly_when_the_shortest_walks_are_channelled() {
+        // Rooms of random widths joined by one-cell doors at random rows, some with a second
+        // door: the band of shortest walks is narrow where one door decides the route and
+        // wider where walks tie. The reference counts, per cell, the walks through it by
+        // its own two breadth-first searches.
+        let mut state = 0x2545_f491_4f6c_dd1du64;
+        let mut next = |n: usize| {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state % n as u64) as usize
+        };
+        let (mut native_seen, mut squash_seen) = (0, 0);
+        for trial in 0..30 {
+            let side = if trial % 2 == 0 { 256 } else { 300 };
+            let mut blocked = vec![false; side * side];
+            let walls = 1 + next(6);
+            for k in 1..=walls {
+                let col = k * side / (walls + 1);
+                let doors = [next(side), next(side)];
+                let open = 1 + next(2);
+                for r in 0..side {
+                    blocked[r * side + col] = !doors[..open].contains(&r);
+                }
+            }
+            let grid = OccupancyGrid::from_cells(side, side, blocked.clone()).unwrap();
+            let start = Point::new(0.0, next(side) as f64);
+            let goal = Point::new((side - 1) as f64, next(side) as f64);
+            let frame = ModelFrame::for_query(&grid, &start, &goal, FramePolicy::WALK);
+
+            let bfs = |from: usize| {
+                let mut steps = vec![usize::MAX; side * side];
+                let mut queue = std::collections::VecDeque::from([from]);
+                steps[from] = 0;
+                while let Some(i) = queue.pop_front() {
+                    let (r, c) = (i / side, i % side);
+                    let near = [
+                        (r > 0).then(|| i - side),
+                        (r + 1 < side).then(|| i + side),
+                        (c > 0).then(|| i - 1),
+                        (c + 1 < side).then(|| i + 1),
+                    ];
+                    for j in near.into_iter().flatten() {
+                        if !blocked[j] && steps[j] == usize::MAX {
+                            steps[j] = steps[i] + 1;
+                            queue.push_back(j);
+                        }
+                    }
+                }
+                steps
+            };
+            let index = |p: &Point| p.y as usize * side + p.x as usize;
+            let (from_start, from_goal) = (bfs(index(&start)), bfs(index(&goal)));
+            let best = from_start[index(&goal)];
+            let on_shortest = (0..side * side)
+                .filter(|&i| {
+                    from_start[i] != usize::MAX
+                        && from_goal[i] != usize::MAX
+                        && from_start[i] + from_goal[i] == best
+                })
+                .count();
+            let expected = if on_shortest <= WALK_BAND as usize * best {
+                native_seen += 1;
+                ModelFrame::with_policy(side, side, FramePolicy::NATIVE)
+            } else {
+                squash_seen += 1;
+                ModelFrame::new(side, side)
+            };
+            assert_eq!(
+                frame, expected,
+                "trial {trial}: {on_shortest} cells, {best} steps"
+            );
+        }
+        // Both outcomes occur, so the comparison means something either way.
+        assert!(
+            native_seen >= 5 && squash_seen >= 5,
+            "{native_seen} native, {squash_seen} squashed"
+        );
+    }
+
+    #[test]
+    fn walk_squashes_what_it_cannot_walk_and_what_is_small() {
+        // Start and goal not joined on the map: no walk to follow, so squash.
+        let walled = OccupancyGrid::from_fn(448, 448, |_, c| c == 200).unwrap();
+        let (s, g) = (Point::new(10.0, 10.0), Point::new(400.0, 10.0));
+        let f = ModelFrame::for_query(&walled, &s, &g, FramePolicy::WALK);
+        assert_eq!(f, ModelFrame::new(448, 448));
+        // Outside the map: squash as well.
+        let f = ModelFrame::for_query(&walled, &Point::new(-5.0, 0.0), &g, FramePolicy::WALK);
+        assert_eq!(f, ModelFrame::new(448, 448));
+        // A map no larger than 224: the one frame every policy gives it.
+        let small = OccupancyGrid::from_fn(200, 100, |r, _| r == 50).unwrap();
+        let f = ModelFrame::for_query(&small, &s, &Point::new(150.0, 10.0), FramePolicy::WALK);
+        assert_eq!(f, ModelFrame::new(200, 100));
+        // Other policies ignore the query.
+        let f = ModelFrame::for_query(&walled, &s, &g, FramePolicy::AUTO);
+        assert_eq!(f, ModelFrame::with_policy(448, 448, FramePolicy::AUTO));
+    }
+
+    #[test]
+    fn walk_policies_parse_and_print() {
+        let p = FramePolicy::Walk {
+            max_side: 768,
+            band: 10,
+        };
+        assert_eq!(p.to_string(), "walk:768:10");
+        assert_eq!("walk:768:10".parse::<FramePolicy>(), Ok(p));
+        assert_eq!(
+            "walk:512".parse::<FramePolicy>(),
+            Ok(FramePolicy::Walk {
+                max_side: 512,
+                band: WALK_BAND
+            })
+        );
+        assert_eq!(FramePolicy::WALK.to_string(), "walk");
+        for bad in ["walk:100", "walk:512:-1", "walk:512:x", "walk:512:10:1"] {
+            assert!(bad.parse::<FramePolicy>().is_err(), "{bad}");
         }
     }
 

@@ -39,7 +39,7 @@ mod frame;
 pub mod noise;
 mod predictor;
 
-pub use frame::{FRAME_STEP, FramePolicy, ModelFrame};
+pub use frame::{FRAME_STEP, FramePolicy, ModelFrame, WALK_BAND};
 pub use predictor::{MaskKind, PredictError, Prediction, Predictor};
 
 /// The side of the square input and output the shipped model works at.

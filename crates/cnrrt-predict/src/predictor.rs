@@ -108,6 +108,7 @@ pub struct Prediction {
     width: usize,
     height: usize,
     channels: [Vec<f32>; OUTPUT_CHANNELS],
+    frame: Option<ModelFrame>,
     /// Time spent encoding, running the model and mapping the result back.
     pub elapsed: Duration,
 }
@@ -133,8 +134,15 @@ impl Prediction {
             width,
             height,
             channels: [waypoint, path],
+            frame: None,
             elapsed: Duration::ZERO,
         })
+    }
+
+    /// The frame the network ran on ([`Predictor::frame_for`]); `None` for a prediction
+    /// made with [`Self::from_probabilities`].
+    pub fn frame(&self) -> Option<&ModelFrame> {
+        self.frame.as_ref()
     }
 
     /// Map columns.
@@ -284,9 +292,16 @@ impl Predictor {
         self.load_time
     }
 
-    /// The frame a `width × height` map is predicted in.
+    /// The frame a `width × height` map is predicted in before a query is known
+    /// ([`FramePolicy::Walk`] decides per query: [`Self::frame_for`]).
     pub fn frame(&self, width: usize, height: usize) -> ModelFrame {
         ModelFrame::with_policy(width, height, self.frame_policy())
+    }
+
+    /// The frame [`Self::predict`] runs the query from `start` to `goal` on `grid` in
+    /// ([`ModelFrame::for_query`] under [`Self::frame_policy`]).
+    pub fn frame_for(&self, grid: &OccupancyGrid, start: &Point, goal: &Point) -> ModelFrame {
+        ModelFrame::for_query(grid, start, goal, self.frame_policy())
     }
 
     /// Predicts both regions for a query on `grid` (the planning grid: inflated by the
@@ -304,16 +319,26 @@ impl Predictor {
                 "start {start:?} and goal {goal:?}"
             )));
         }
-        let frame = self.frame(grid.width(), grid.height());
+        let policy = self.frame_policy();
+        let (w, h) = (grid.width(), grid.height());
+        let large = w.max(h) > MODEL_SIDE;
+        // The walk channel, on the planning grid at its own resolution, when the model reads
+        // it or the policy decides by it: computed once for both.
+        let walk = (self.channels == WALK_INPUT_CHANNELS
+            || (large && matches!(policy, FramePolicy::Walk { .. })))
+        .then(|| cnrrt_dataset::walk_channel_and_steps(grid, start, goal));
+        let frame = match &walk {
+            Some((channel, steps)) => ModelFrame::for_walk(w, h, policy, channel, *steps),
+            None => ModelFrame::for_query(grid, start, goal, policy),
+        };
         let model_grid = frame.grid(grid);
         let mut input =
             cnrrt_dataset::encode_input(&model_grid, &frame.to_model(start), &frame.to_model(goal));
-        if self.channels == WALK_INPUT_CHANNELS {
-            // On the planning grid at its own resolution, then pooled into the frame: on a
-            // 224 map this is `encode_input_with_walk` exactly, and on a larger one the walk
-            // keeps the narrow passages that squashing closes.
-            let walk = frame.to_frame_max(&cnrrt_dataset::walk_channel(grid, start, goal));
-            input.extend(walk.into_iter().map(|q| f32::from(q) / 255.0));
+        if let (true, Some((channel, _))) = (self.channels == WALK_INPUT_CHANNELS, &walk) {
+            // Pooled into the frame: on a 224 map this is `encode_input_with_walk` exactly,
+            // and on a larger one the walk keeps the narrow passages that squashing closes.
+            let pooled = frame.to_frame_max(channel);
+            input.extend(pooled.into_iter().map(|q| f32::from(q) / 255.0));
         }
         let (fw, fh) = (frame.frame_width(), frame.frame_height());
         let output = self.run_frame(&input, fw, fh)?;
@@ -326,6 +351,7 @@ impl Predictor {
             width: grid.width(),
             height: grid.height(),
             channels,
+            frame: Some(frame),
             elapsed: started.elapsed(),
         })
     }

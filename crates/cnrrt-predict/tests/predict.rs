@@ -184,6 +184,60 @@ fn the_size_rule_squashes_small_maps_and_runs_large_ones_natively() {
 }
 
 #[test]
+fn the_walk_rule_predicts_as_the_plain_policy_it_chooses() {
+    // A 448 map of walls 8 rows apart, open at alternate ends: the query down its winding
+    // corridor is channelled (native); across an open map every staircase ties (squash).
+    // Each prediction equals the plain policy's, reports its frame, and differs from the
+    // other policy's.
+    let maze = OccupancyGrid::from_fn(448, 448, |r, c| {
+        r % 8 == 7 && if r % 16 == 7 { c < 440 } else { c > 7 }
+    })
+    .unwrap();
+    let open = OccupancyGrid::new(448, 448).unwrap();
+    let cases = [
+        (
+            &maze,
+            Point::new(2.0, 2.0),
+            Point::new(2.0, 445.0),
+            FramePolicy::NATIVE,
+        ),
+        (
+            &open,
+            Point::new(2.0, 2.0),
+            Point::new(445.0, 445.0),
+            FramePolicy::Squash,
+        ),
+    ];
+    let by_rule = shipped().clone().with_frame_policy(FramePolicy::WALK);
+    for (map, s, g, plain) in cases {
+        let a = by_rule.predict(map, &s, &g).unwrap();
+        let chosen = by_rule.frame_for(map, &s, &g);
+        assert_eq!(a.frame(), Some(&chosen));
+        assert_eq!(chosen, ModelFrame::with_policy(448, 448, plain), "{plain}");
+        let plain_prediction = shipped()
+            .clone()
+            .with_frame_policy(plain)
+            .predict(map, &s, &g);
+        assert!(
+            same_probabilities(&a, &plain_prediction.unwrap()),
+            "{plain}"
+        );
+        let other = match plain {
+            FramePolicy::Squash => FramePolicy::NATIVE,
+            _ => FramePolicy::Squash,
+        };
+        let other_prediction = shipped()
+            .clone()
+            .with_frame_policy(other)
+            .predict(map, &s, &g);
+        assert!(
+            !same_probabilities(&a, &other_prediction.unwrap()),
+            "{plain}"
+        );
+    }
+}
+
+#[test]
 fn the_python_input_is_the_rust_encoding_of_the_same_sample() {
     let dir = repo().join("fixtures/models/parity");
     let sample: serde_json::Value =

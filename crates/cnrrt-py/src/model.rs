@@ -29,7 +29,8 @@ fn load(explicit: Option<&Path>) -> Result<Predictor, cnrrt::PlanError> {
     Ok(predictor)
 }
 
-/// A frame policy by name (`squash`, `native`, `native:N`, `auto`, `auto:S`, `auto:S:N`) as a
+/// A frame policy by name (`squash`, `native`, `native:N`, `auto`, `auto:S`, `auto:S:N`, `walk`,
+/// `walk:N`, `walk:N:B`) as a
 /// `PlanError` when unknown.
 pub(crate) fn frame_policy(name: &str) -> PyResult<FramePolicy> {
     name.parse::<FramePolicy>()
@@ -43,8 +44,10 @@ pub(crate) fn frame_policy(name: &str) -> PyResult<FramePolicy> {
 /// the package was built from (``pip install ./crates/cnrrt-py`` builds in place, so the
 /// repository's shipped model is found from any directory). ``Model(path)`` loads that file. ``frame`` says how a map larger than 224
 /// cells a side is shown to the model: ``"squash"`` (the default), ``"native"``,
-/// ``"native:N"``, or ``"auto"`` (squash up to 512 a side, native up to 1024 above;
-/// ``"auto:S"`` squashes up to S).
+/// ``"native:N"``, ``"auto"`` (squash up to 512 a side, native up to 1024 above;
+/// ``"auto:S"`` squashes up to S), or ``"walk"`` (native up to 1024 when the query's
+/// shortest walks run in a narrow band, as through a maze, squashed otherwise; ``"walk:N:B"``
+/// up to N a side and a band of B cells).
 ///
 /// A file is loaded once per process; later ``Model`` objects and ``plan`` calls on the same
 /// file share it. Raises ``ModelError`` when no model is found or it cannot be loaded.
@@ -81,7 +84,7 @@ impl Model {
     }
 
     /// How maps larger than 224 cells a side are framed: ``"squash"``, ``"native:N"`` or
-    /// ``"auto:S"`` / ``"auto:S:N"``.
+    /// ``"auto:S"`` / ``"auto:S:N"`` or ``"walk"`` / ``"walk:N"`` / ``"walk:N:B"``.
     #[getter]
     fn frame(&self) -> String {
         self.predictor.frame_policy().to_string()

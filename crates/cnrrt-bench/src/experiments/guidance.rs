@@ -35,7 +35,7 @@ pub struct GuidanceArgs {
     #[arg(long, default_value = "eval")]
     pub collection: Collection,
     /// Frame policies for maps larger than 224 (comma-separated: squash, native, native:N,
-    /// auto, auto:S).
+    /// auto, auto:S, walk, walk:N:B).
     #[arg(
         long,
         value_delimiter = ',',
@@ -334,9 +334,8 @@ pub fn guidance(args: GuidanceArgs) -> Result<(), Failure> {
     }
     let collection = args.collection;
     let all = collection_problems(collection, 20, 10)?;
-    let (large, small): (Vec<SetProblem>, Vec<SetProblem>) = all
-        .into_iter()
-        .partition(|p| p.set.starts_with("movingai") || p.set.starts_with("large-"));
+    let (large, small): (Vec<SetProblem>, Vec<SetProblem>) =
+        all.into_iter().partition(super::frames::is_large);
     let sets = sets_of(&small);
     let variants = convex_variants();
     let label_of = |p: Profile| format!("{} ({p})", PlannerKind::ConvexNeuralRrtStar);
@@ -538,72 +537,14 @@ pub fn guidance(args: GuidanceArgs) -> Result<(), Failure> {
         },
         large.iter().filter(|p| p.set == "movingai-1024").count()
     )?;
-    let large_variants: Vec<Variant> = vec![
-        Variant::new(PlannerKind::ConvexNeuralRrtStar, Profile::Paper),
-        Variant::new(PlannerKind::ConvexNeuralRrtStar, Profile::Practical),
-        Variant::new(PlannerKind::NeuralRrtStar, Profile::Practical),
-        Variant::new(PlannerKind::NeuralInformedRrtStar, Profile::Practical),
-    ];
-    write!(
-        md,
-        "| frame | set | waypoint recall | inference (ms, median) |"
+    let frames_json = super::frames::frame_policy_table(
+        &mut md,
+        &args.models[0],
+        &args.frames,
+        &large,
+        args.seeds,
     )?;
-    for v in &large_variants {
-        write!(md, " {}: success |", v.label)?;
-    }
-    writeln!(md, " convex-neural-rrt-star (practical): length / LTA* |")?;
-    writeln!(
-        md,
-        "|---|---|---|---|{}---|",
-        "---|".repeat(large_variants.len())
-    )?;
-    let large_sets = sets_of(&large);
-    let mut frames_json = serde_json::Map::new();
-    for &frame in &args.frames {
-        let predictor = Predictor::load(&args.models[0])?.with_frame_policy(frame);
-        let bar = cnrrt_dataset::progress_bar(
-            large.len() * large_variants.len() * args.seeds as usize,
-            "runs",
-        );
-        let result = run_reliability(
-            &large,
-            &large_variants,
-            args.seeds,
-            &predictor,
-            MaskSource::Model,
-            |d| bar.set_position(d as u64),
-        )?;
-        bar.finish_and_clear();
-        for set in &large_sets {
-            let here = |s: &str| s == set;
-            let inference = median(
-                result
-                    .runs
-                    .iter()
-                    .filter(|r| &r.set == set && r.variant == large_variants[0].label)
-                    .filter_map(|r| r.inference_s)
-                    .map(|s| 1e3 * s)
-                    .collect(),
-            );
-            write!(
-                md,
-                "| {frame} | {set} | {} | {} |",
-                fmt_value(recall_of(&result.coverage, |c| &c.set == set), 3),
-                fmt_value(inference, 1)
-            )?;
-            for v in &large_variants {
-                let (s, _) = outcome(&result, &v.label, here);
-                write!(md, " {:.1}% |", 100.0 * s)?;
-            }
-            let (_, ratio) = outcome(&result, &large_variants[1].label, here);
-            writeln!(md, " {} |", fmt_value(ratio, 4))?;
-        }
-        frames_json.insert(
-            frame.to_string(),
-            serde_json::json!({ "runs": result.runs, "coverage": result.coverage }),
-        );
-    }
-    json.insert("frames".into(), serde_json::Value::Object(frames_json));
+    json.insert("frames".into(), frames_json);
     json.insert("command".into(), command.into());
     json.insert("provenance".into(), provenance().into());
     let stem = match collection {

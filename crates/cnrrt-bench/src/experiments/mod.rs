@@ -2,6 +2,7 @@
 //! writes its tables (and charts) under `docs/results/` with the command that regenerates
 //! them, through [`crate::report`].
 pub mod convergence;
+pub mod frames;
 pub mod gap;
 pub mod guidance;
 pub mod many_queries;
