@@ -196,9 +196,10 @@ class Model:
     built from. ``Model(path)`` loads that file. ``frame`` says how a map larger than 224
     cells a side is shown to the model: ``"squash"`` (the default), ``"native"``,
     ``"native:N"``, ``"auto"`` (squash up to 512 a side, native up to 1024 above;
-    ``"auto:S"`` squashes up to S), or ``"walk"`` (native up to 1024 when the query's
-    shortest walks run in a narrow band, as through a maze, squashed otherwise; ``"walk:N:B"``
-    up to N a side and a band of B cells).
+    ``"auto:S"`` squashes up to S), or ``"detail"`` (native up to 1024 where squashing would lose
+    detail the query needs: its shortest walks run in a narrow band, as through a maze, or the
+    obstacles are thin; squashed otherwise; ``"detail:N:B:T"`` up to N a side, a band of B
+    cells, obstacles of T squashed cells).
 
     A file is loaded once per process; later ``Model`` objects and ``plan`` calls on the same
     file share it. Raises ``ModelError`` when no model is found or it cannot be loaded.
@@ -215,7 +216,7 @@ class Model:
     @property
     def frame(self) -> str:
         """How maps larger than 224 cells a side are framed: ``"squash"``, ``"native:N"`` or
-        ``"auto:S"`` / ``"auto:S:N"`` or ``"walk"`` / ``"walk:N"`` / ``"walk:N:B"``."""
+        ``"auto:S"`` / ``"auto:S:N"`` or ``"detail"`` / ``"detail:N"`` / ``"detail:N:B:T"``."""
     def __repr__(self) -> str: ...
 
 class PlanResult:

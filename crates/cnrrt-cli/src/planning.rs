@@ -33,9 +33,10 @@ pub struct PlanArgs {
     pub model: Option<PathBuf>,
     /// How the model sees a map larger than 224 cells a side: squash (default: downscaled
     /// to 224), native (the map's own resolution, up to 1024 a side), native:N (up to N), or
-    /// auto (squash up to 512 a side, native above; auto:S squashes up to S), or walk (native
-    /// when the query's shortest walks run in a band of at most 30 cells, as through a maze,
-    /// squash otherwise; walk:N:B up to N a side with a band of B).
+    /// auto (squash up to 512 a side, native above; auto:S squashes up to S), or detail
+    /// (native where squashing loses detail the query needs: its shortest walks run in a band
+    /// of at most 30 cells, as through a maze, or the obstacles average at most 2 squashed
+    /// cells across; squash otherwise; detail:N:B:T sets the side, band and thickness).
     #[arg(long)]
     pub frame: Option<String>,
     /// practical (default: budgets that follow the map, the completeness share, path

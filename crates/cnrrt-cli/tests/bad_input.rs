@@ -336,8 +336,8 @@ fn bad_parameters_are_one_line_naming_the_parameter() {
         (&["--frame", "native:100"], &["native:100", "N >= 224"]),
         (&["--frame", "auto:100"], &["auto:100", "S and N >= 224"]),
         (
-            &["--frame", "walk:512:x"],
-            &["walk:512:x", "B a whole number"],
+            &["--frame", "detail:512:x:2"],
+            &["detail:512:x:2", "B and T whole numbers"],
         ),
     ];
     for (extra, needles) in cases {

@@ -3,9 +3,14 @@ use crate::MODEL_SIDE;
 use cnrrt_core::Point;
 use cnrrt_grid::OccupancyGrid;
 
-/// The widest average band of shortest walks, in cells, that [`FramePolicy::WALK`] runs
+/// The widest average band of shortest walks, in cells, that [`FramePolicy::DETAIL`] runs
 /// natively (docs/decisions.md, "Maps of any size", for how it was chosen).
-pub const WALK_BAND: u32 = 30;
+pub const DETAIL_BAND: u32 = 30;
+
+/// The thickest obstacles, on average and in cells of the squashed frame, that
+/// [`FramePolicy::DETAIL`] runs natively ([`obstacle_thickness`]; docs/decisions.md, "Maps of
+/// any size").
+pub const DETAIL_THIN: u32 = 2;
 
 /// Frame sides other than 224 are multiples of this: the networks `training/train.py` makes
 /// downsample by 32 in all (a stride-2 stem and four poolings, or a stride-4 stem and three).
@@ -46,20 +51,30 @@ pub enum FramePolicy {
         /// The native frame's largest side.
         max_side: usize,
     },
-    /// By the query: [`FramePolicy::Native`] up to `max_side` when the start–goal walk is
-    /// channelled, [`FramePolicy::Squash`] otherwise. Channelled: the cells on some shortest
-    /// 4-connected walk through free cells (the walk channel's peak,
-    /// [`cnrrt_dataset::walk_channel_and_steps`]) number at most `band` times the walk's
-    /// steps, so its band averages at most `band` cells across. In a maze or behind doors the
-    /// walk channel then traces the route, and the network reads the local detail along it
-    /// at full resolution; in open space, as on street maps, many walks tie across a wide
-    /// band, the route depends on what lies beyond the network's view, and the squashed frame
-    /// keeps the whole map in that view (docs/decisions.md, "Maps of any size").
-    Walk {
+    /// By the map and the query: [`FramePolicy::Native`] up to `max_side` where squashing
+    /// would lose detail the query needs, [`FramePolicy::Squash`] otherwise. Two tests, either
+    /// of which runs natively:
+    /// - *a channelled walk*: the cells on some shortest 4-connected walk from start to goal
+    ///   through free cells (the walk channel's peak,
+    ///   [`cnrrt_dataset::walk_channel_and_steps`]) number at most `band` times the walk's
+    ///   steps, so the band averages at most `band` cells across. In a maze or behind doors
+    ///   the walk channel then traces the route, and the network reads the local detail
+    ///   along it at full resolution. In open space, as on street maps, many walks tie
+    ///   across a wide band, the route depends on what lies beyond the network's view, and
+    ///   the squashed frame keeps the whole map in that view;
+    /// - *thin obstacles*: the map's obstacles average at most `thin` cells of the squashed
+    ///   frame across ([`obstacle_thickness`] over the squashing scale). Squashed, such walls
+    ///   become lines one or two frame cells wide whose ends and corners, where the
+    ///   waypoints are, move by up to a frame cell.
+    ///
+    /// `band` or `thin` 0 switches its test off (docs/decisions.md, "Maps of any size").
+    Detail {
         /// The native frame's largest side.
         max_side: usize,
-        /// The widest average band, in cells, still run natively.
+        /// The widest average band, in cells, of a channelled walk.
         band: u32,
+        /// The thickest mean obstacle, in squashed frame cells, that counts as thin.
+        thin: u32,
     },
 }
 
@@ -83,15 +98,16 @@ impl FramePolicy {
         max_side: 1024,
     };
 
-    /// [`FramePolicy::Walk`] up to 1024 a side with a band of [`WALK_BAND`] cells (what
-    /// `walk` parses to).
-    pub const WALK: FramePolicy = FramePolicy::Walk {
+    /// [`FramePolicy::Detail`] up to 1024 a side with a band of [`DETAIL_BAND`] cells and
+    /// obstacles of up to [`DETAIL_THIN`] frame cells counted thin (what `detail` parses to).
+    pub const DETAIL: FramePolicy = FramePolicy::Detail {
         max_side: 1024,
-        band: WALK_BAND,
+        band: DETAIL_BAND,
+        thin: DETAIL_THIN,
     };
 
     /// The plain policy this one applies to a map whose longest side is `longest`, before a
-    /// query is known ([`FramePolicy::Walk`] squashes then; [`ModelFrame::for_query`]
+    /// query is known ([`FramePolicy::Detail`] squashes then; [`ModelFrame::for_query`]
     /// decides with the query).
     ///
     /// ```
@@ -106,7 +122,7 @@ impl FramePolicy {
                 squash_up_to,
                 max_side,
             } if longest > squash_up_to => FramePolicy::Native { max_side },
-            FramePolicy::BySize { .. } | FramePolicy::Walk { .. } => FramePolicy::Squash,
+            FramePolicy::BySize { .. } | FramePolicy::Detail { .. } => FramePolicy::Squash,
             plain => plain,
         }
     }
@@ -125,15 +141,21 @@ impl std::fmt::Display for FramePolicy {
                 squash_up_to,
                 max_side,
             } => write!(f, "auto:{squash_up_to}:{max_side}"),
-            FramePolicy::Walk {
+            FramePolicy::Detail {
                 max_side: 1024,
-                band: WALK_BAND,
-            } => f.write_str("walk"),
-            FramePolicy::Walk {
+                band: DETAIL_BAND,
+                thin: DETAIL_THIN,
+            } => f.write_str("detail"),
+            FramePolicy::Detail {
                 max_side,
-                band: WALK_BAND,
-            } => write!(f, "walk:{max_side}"),
-            FramePolicy::Walk { max_side, band } => write!(f, "walk:{max_side}:{band}"),
+                band: DETAIL_BAND,
+                thin: DETAIL_THIN,
+            } => write!(f, "detail:{max_side}"),
+            FramePolicy::Detail {
+                max_side,
+                band,
+                thin,
+            } => write!(f, "detail:{max_side}:{band}:{thin}"),
         }
     }
 }
@@ -141,25 +163,26 @@ impl std::fmt::Display for FramePolicy {
 impl std::str::FromStr for FramePolicy {
     type Err = String;
     /// `squash`, `native` (up to 1024), `native:N`, `auto` (squash up to 512, native up to
-    /// 1024 above), `auto:S` (squash up to S), `auto:S:N`, `walk` (native up to 1024 when the
-    /// query's shortest walks run in a band of at most 30 cells, squash otherwise), `walk:N`
-    /// or `walk:N:B` (a band of up to B cells).
+    /// 1024 above), `auto:S` (squash up to S), `auto:S:N`, `detail` (native up to 1024 when the
+    /// query's shortest walks run in a band of at most 30 cells or the obstacles average at
+    /// most 2 squashed cells across, squash otherwise), `detail:N` or `detail:N:B:T` (a band
+    /// of up to B cells, obstacles of up to T frame cells; 0 switches a test off).
     ///
     /// ```
     /// use cnrrt_predict::FramePolicy;
-    /// for text in ["squash", "native:512", "auto:512", "auto:300:768", "walk:512:20"] {
+    /// for text in ["squash", "native:512", "auto:512", "auto:300:768", "detail:512:20:0"] {
     ///     assert_eq!(text.parse::<FramePolicy>().unwrap().to_string(), text);
     /// }
     /// assert_eq!("auto".parse::<FramePolicy>(), Ok(FramePolicy::AUTO));
-    /// assert_eq!("walk".parse::<FramePolicy>(), Ok(FramePolicy::WALK));
+    /// assert_eq!("detail".parse::<FramePolicy>(), Ok(FramePolicy::DETAIL));
     /// assert!("auto:100".parse::<FramePolicy>().is_err());
     /// ```
     fn from_str(s: &str) -> Result<Self, String> {
         let bad = || {
             format!(
                 "unknown frame policy {s:?}; expected squash, native, native:N, auto, auto:S, \
-                 auto:S:N, walk, walk:N or walk:N:B (S and N >= 224, B a whole number of \
-                 cells)"
+                 auto:S:N, detail, detail:N or detail:N:B:T (S and N >= 224, B and T whole \
+                 numbers of cells)"
             )
         };
         let side = |n: &str| n.parse::<usize>().ok().filter(|&n| n >= MODEL_SIDE);
@@ -184,20 +207,55 @@ impl std::str::FromStr for FramePolicy {
                 }),
                 _ => Err(bad()),
             },
-            ["walk"] => Ok(FramePolicy::WALK),
-            ["walk", n] => side(n)
-                .map(|max_side| FramePolicy::Walk {
+            ["detail"] => Ok(FramePolicy::DETAIL),
+            ["detail", n] => side(n)
+                .map(|max_side| FramePolicy::Detail {
                     max_side,
-                    band: WALK_BAND,
+                    band: DETAIL_BAND,
+                    thin: DETAIL_THIN,
                 })
                 .ok_or_else(bad),
-            ["walk", n, b] => match (side(n), b.parse::<u32>().ok()) {
-                (Some(max_side), Some(band)) => Ok(FramePolicy::Walk { max_side, band }),
+            ["detail", n, b, t] => match (side(n), b.parse::<u32>(), t.parse::<u32>()) {
+                (Some(max_side), Ok(band), Ok(thin)) => Ok(FramePolicy::Detail {
+                    max_side,
+                    band,
+                    thin,
+                }),
                 _ => Err(bad()),
             },
             _ => Err(bad()),
         }
     }
+}
+
+/// The mean thickness of a grid's obstacles, in cells: twice the occupied cells over their
+/// edges with free cells (each edge between an occupied and a free cell, 4-neighbours inside
+/// the grid, counts once). A wall `t` cells thick and `L` long has `t·L` cells and `2·L`
+/// such edges, so this is `t`; a solid block counts its perimeter only. `None` when no
+/// occupied cell touches a free one. One pass over the grid.
+///
+/// ```
+/// use cnrrt_grid::OccupancyGrid;
+/// use cnrrt_predict::obstacle_thickness;
+/// // A wall 3 cells thick across a 100-cell map: 300 cells, 200 edges with free cells.
+/// let wall = OccupancyGrid::from_fn(100, 20, |r, _| (8..11).contains(&r)).unwrap();
+/// assert_eq!(obstacle_thickness(&wall), Some(3.0));
+/// assert_eq!(obstacle_thickness(&OccupancyGrid::new(10, 10).unwrap()), None);
+/// ```
+pub fn obstacle_thickness(grid: &OccupancyGrid) -> Option<f64> {
+    let (w, cells) = (grid.width(), grid.cells());
+    let (mut occupied, mut edges) = (0u64, 0u64);
+    for (i, &here) in cells.iter().enumerate() {
+        occupied += u64::from(here);
+        // The edge to the right and the edge below, each once.
+        if (i + 1) % w != 0 && here != cells[i + 1] {
+            edges += 1;
+        }
+        if i + w < cells.len() && here != cells[i + w] {
+            edges += 1;
+        }
+    }
+    (edges > 0).then(|| 2.0 * occupied as f64 / edges as f64)
 }
 
 /// How a `width × height` map sits in the model's input frame.
@@ -243,8 +301,8 @@ impl ModelFrame {
     pub fn with_policy(width: usize, height: usize, policy: FramePolicy) -> Self {
         let longest = width.max(height) as f64;
         match policy.for_side(width.max(height)) {
-            // `for_side` never returns `BySize` or `Walk`.
-            FramePolicy::Squash | FramePolicy::BySize { .. } | FramePolicy::Walk { .. } => Self {
+            // `for_side` never returns `BySize` or `Detail`.
+            FramePolicy::Squash | FramePolicy::BySize { .. } | FramePolicy::Detail { .. } => Self {
                 width,
                 height,
                 scale: (longest / MODEL_SIDE as f64).max(1.0),
@@ -270,27 +328,33 @@ impl ModelFrame {
     }
 
     /// The frame `policy` gives the query from `start` to `goal` on `grid` (the planning
-    /// grid): [`Self::with_policy`], except that [`FramePolicy::Walk`] reads the query's walk
-    /// channel ([`cnrrt_dataset::walk_channel_and_steps`]) and decides by
-    /// [`Self::for_walk`].
+    /// grid): [`Self::with_policy`], except that [`FramePolicy::Detail`] reads the query's
+    /// walk channel ([`cnrrt_dataset::walk_channel_and_steps`]) and the map's
+    /// [`obstacle_thickness`], and decides by [`Self::for_content`].
     ///
     /// ```
     /// use cnrrt_core::Point;
     /// use cnrrt_grid::OccupancyGrid;
     /// use cnrrt_predict::{FramePolicy, ModelFrame};
-    /// // A 448-cell map of walls 8 cells apart, open at alternate ends: one corridor
-    /// // winds from top to bottom, a band one walk wide, so it runs natively.
+    /// // Walls 8 rows apart, open at alternate ends: one corridor winds from top to bottom,
+    /// // a band one walk wide, so the query down it runs natively.
+    /// let band_only = FramePolicy::Detail { max_side: 1024, band: 30, thin: 0 };
     /// let maze = OccupancyGrid::from_fn(448, 448, |r, c| {
     ///     r % 8 == 7 && if r % 16 == 7 { c < 440 } else { c > 7 }
     /// })
     /// .unwrap();
     /// let (s, g) = (Point::new(2.0, 2.0), Point::new(2.0, 445.0));
-    /// let frame = ModelFrame::for_query(&maze, &s, &g, FramePolicy::WALK);
+    /// let frame = ModelFrame::for_query(&maze, &s, &g, band_only);
     /// assert_eq!((frame.frame_width(), frame.scale()), (448, 1.0));
-    /// // Across open ground, every monotone staircase is a shortest walk: squash.
+    /// // Across open ground every monotone staircase is a shortest walk: squash.
     /// let open = OccupancyGrid::new(448, 448).unwrap();
-    /// let frame = ModelFrame::for_query(&open, &s, &Point::new(445.0, 445.0), FramePolicy::WALK);
+    /// let far = Point::new(445.0, 445.0);
+    /// let frame = ModelFrame::for_query(&open, &s, &far, FramePolicy::DETAIL);
     /// assert_eq!((frame.frame_width(), frame.scale()), (224, 2.0));
+    /// // One-cell posts scattered over open ground: a wide band, but thin obstacles.
+    /// let posts = OccupancyGrid::from_fn(448, 448, |r, c| r % 40 == 20 && c % 40 == 20).unwrap();
+    /// let frame = ModelFrame::for_query(&posts, &s, &far, FramePolicy::DETAIL);
+    /// assert_eq!((frame.frame_width(), frame.scale()), (448, 1.0));
     /// ```
     pub fn for_query(
         grid: &OccupancyGrid,
@@ -300,9 +364,10 @@ impl ModelFrame {
     ) -> Self {
         let (width, height) = (grid.width(), grid.height());
         match policy {
-            FramePolicy::Walk { .. } if width.max(height) > MODEL_SIDE => {
+            FramePolicy::Detail { .. } if width.max(height) > MODEL_SIDE => {
                 let (walk, steps) = cnrrt_dataset::walk_channel_and_steps(grid, start, goal);
-                Self::for_walk(width, height, policy, &walk, steps)
+                let thickness = obstacle_thickness(grid);
+                Self::for_content(width, height, policy, &walk, steps, thickness)
             }
             _ => Self::with_policy(width, height, policy),
         }
@@ -310,27 +375,40 @@ impl ModelFrame {
 
     /// The frame `policy` gives a `width × height` map whose query has the walk channel
     /// `walk` and the fewest start–goal steps `steps` (both from
-    /// [`cnrrt_dataset::walk_channel_and_steps`]): for [`FramePolicy::Walk`], native when
-    /// the cells at the channel's peak (255: on some shortest walk) number at most `band`
-    /// × `steps`, squashed otherwise, and squashed when no walk joins start and goal; other
-    /// policies ignore the walk. The predictor computes the channel once for both this and
-    /// the model's input.
-    pub fn for_walk(
+    /// [`cnrrt_dataset::walk_channel_and_steps`]), and whose obstacles have the mean
+    /// `thickness` ([`obstacle_thickness`]). For [`FramePolicy::Detail`]: native when the
+    /// cells at the channel's peak (255: on some shortest walk) number at most `band` ×
+    /// `steps` (a channelled walk; not when no walk joins start and goal), or when
+    /// `thickness` is at most `thin` × the squashing scale (thin obstacles); squashed
+    /// otherwise. Other policies ignore the content. The predictor computes the channel once
+    /// for both this and the model's input.
+    pub fn for_content(
         width: usize,
         height: usize,
         policy: FramePolicy,
         walk: &[u8],
         steps: Option<u32>,
+        thickness: Option<f64>,
     ) -> Self {
-        let FramePolicy::Walk { max_side, band } = policy else {
+        let FramePolicy::Detail {
+            max_side,
+            band,
+            thin,
+        } = policy
+        else {
             return Self::with_policy(width, height, policy);
         };
+        let squash = Self::with_policy(width, height, FramePolicy::Squash);
         let on_shortest = walk.iter().filter(|&&b| b == u8::MAX).count() as u64;
-        match steps {
-            Some(steps) if on_shortest <= u64::from(band) * u64::from(steps.max(1)) => {
-                Self::with_policy(width, height, FramePolicy::Native { max_side })
-            }
-            _ => Self::with_policy(width, height, FramePolicy::Squash),
+        let channelled = steps.is_some_and(|steps| {
+            band > 0 && on_shortest <= u64::from(band) * u64::from(steps.max(1))
+        });
+        let thin_obstacles =
+            thickness.is_some_and(|t| thin > 0 && t <= f64::from(thin) * squash.scale);
+        if squash.scale > 1.0 && (channelled || thin_obstacles) {
+            Self::with_policy(width, height, FramePolicy::Native { max_side })
+        } else {
+            squash
         }
     }
 
@@ -568,7 +646,7 @@ mod tests {
     }
 
     #[test]
-    fn walk_runs_natively_exactly_when_the_shortest_walks_are_channelled() {
+    fn detail_runs_natively_exactly_when_the_shortest_walks_are_channelled() {
         // Rooms of random widths joined by one-cell doors at random rows, some with a second
         // door: the band of shortest walks is narrow where one door decides the route and
         // wider where walks tie. The reference counts, per cell, the walks through it by
@@ -596,7 +674,13 @@ mod tests {
             let grid = OccupancyGrid::from_cells(side, side, blocked.clone()).unwrap();
             let start = Point::new(0.0, next(side) as f64);
             let goal = Point::new((side - 1) as f64, next(side) as f64);
-            let frame = ModelFrame::for_query(&grid, &start, &goal, FramePolicy::WALK);
+            // One-cell walls are thin at any scale: the band test alone is checked here.
+            let band_only = FramePolicy::Detail {
+                max_side: 1024,
+                band: DETAIL_BAND,
+                thin: 0,
+            };
+            let frame = ModelFrame::for_query(&grid, &start, &goal, band_only);
 
             let bfs = |from: usize| {
                 let mut steps = vec![usize::MAX; side * side];
@@ -629,7 +713,7 @@ mod tests {
                         && from_start[i] + from_goal[i] == best
                 })
                 .count();
-            let expected = if on_shortest <= WALK_BAND as usize * best {
+            let expected = if on_shortest <= DETAIL_BAND as usize * best {
                 native_seen += 1;
                 ModelFrame::with_policy(side, side, FramePolicy::NATIVE)
             } else {
@@ -649,41 +733,102 @@ mod tests {
     }
 
     #[test]
-    fn walk_squashes_what_it_cannot_walk_and_what_is_small() {
-        // Start and goal not joined on the map: no walk to follow, so squash.
-        let walled = OccupancyGrid::from_fn(448, 448, |_, c| c == 200).unwrap();
+    fn detail_runs_natively_exactly_when_the_obstacles_are_thin() {
+        // Horizontal walls `t` rows thick every 40 rows, with a door at alternate ends, on
+        // 448 (squashed 2:1) and 896 (4:1) maps. The walls' mean thickness is `t` (the
+        // doors' few edges aside), so with the band test off the frame is native exactly
+        // when t <= 2 frame cells, i.e. t <= 4 and t <= 8 map cells.
+        let thin_only = FramePolicy::Detail {
+            max_side: 1024,
+            band: 0,
+            thin: DETAIL_THIN,
+        };
+        for side in [448usize, 896] {
+            let scale = side as f64 / MODEL_SIDE as f64;
+            for t in [1usize, 3, 4, 5, 8, 9, 12] {
+                let grid = OccupancyGrid::from_fn(side, side, |r, c| {
+                    let (band, door) = (r / 40, c < 20 || c + 20 >= side);
+                    r % 40 >= 20 && r % 40 < 20 + t && !(door && (band % 2 == 0) == (c < 20))
+                })
+                .unwrap();
+                let thickness = obstacle_thickness(&grid).unwrap();
+                assert!(
+                    (thickness - t as f64).abs() < 0.1 * t as f64,
+                    "{t}: {thickness}"
+                );
+                let (s, g) = (Point::new(2.0, 2.0), Point::new(2.0, (side - 3) as f64));
+                let frame = ModelFrame::for_query(&grid, &s, &g, thin_only);
+                let native = t as f64 <= DETAIL_THIN as f64 * scale;
+                assert_eq!(frame.scale() == 1.0, native, "side {side}, walls {t} thick");
+            }
+        }
+    }
+
+    #[test]
+    fn obstacle_thickness_counts_cells_over_half_their_free_edges() {
+        // A k × k block alone: k² cells, 4k edges, so k / 2; a checkerboard: every edge is
+        // between an occupied and a free cell.
+        for k in [1usize, 2, 5, 10] {
+            let g = OccupancyGrid::from_fn(30, 30, |r, c| {
+                (10..10 + k).contains(&r) && (10..10 + k).contains(&c)
+            })
+            .unwrap();
+            assert_eq!(obstacle_thickness(&g), Some(k as f64 / 2.0), "{k}");
+        }
+        let board = OccupancyGrid::from_fn(4, 4, |r, c| (r + c) % 2 == 0).unwrap();
+        // 8 occupied cells, 24 inner edges, all mixed.
+        assert_eq!(obstacle_thickness(&board), Some(16.0 / 24.0));
+        assert_eq!(
+            obstacle_thickness(&OccupancyGrid::from_fn(5, 5, |_, _| true).unwrap()),
+            None
+        );
+    }
+
+    #[test]
+    fn detail_squashes_what_it_cannot_walk_and_what_is_small() {
+        // Start and goal parted by a thick wall: no walk to follow and no thin obstacle.
+        let walled = OccupancyGrid::from_fn(448, 448, |_, c| (200..240).contains(&c)).unwrap();
         let (s, g) = (Point::new(10.0, 10.0), Point::new(400.0, 10.0));
-        let f = ModelFrame::for_query(&walled, &s, &g, FramePolicy::WALK);
+        let f = ModelFrame::for_query(&walled, &s, &g, FramePolicy::DETAIL);
         assert_eq!(f, ModelFrame::new(448, 448));
         // Outside the map: squash as well.
-        let f = ModelFrame::for_query(&walled, &Point::new(-5.0, 0.0), &g, FramePolicy::WALK);
+        let f = ModelFrame::for_query(&walled, &Point::new(-5.0, 0.0), &g, FramePolicy::DETAIL);
         assert_eq!(f, ModelFrame::new(448, 448));
-        // A map no larger than 224: the one frame every policy gives it.
+        // A map no larger than 224, thin walls and all: the one frame every policy gives it.
         let small = OccupancyGrid::from_fn(200, 100, |r, _| r == 50).unwrap();
-        let f = ModelFrame::for_query(&small, &s, &Point::new(150.0, 10.0), FramePolicy::WALK);
+        let f = ModelFrame::for_query(&small, &s, &Point::new(150.0, 10.0), FramePolicy::DETAIL);
         assert_eq!(f, ModelFrame::new(200, 100));
-        // Other policies ignore the query.
+        // Other policies ignore the content.
         let f = ModelFrame::for_query(&walled, &s, &g, FramePolicy::AUTO);
         assert_eq!(f, ModelFrame::with_policy(448, 448, FramePolicy::AUTO));
     }
 
     #[test]
-    fn walk_policies_parse_and_print() {
-        let p = FramePolicy::Walk {
+    fn detail_policies_parse_and_print() {
+        let p = FramePolicy::Detail {
             max_side: 768,
             band: 10,
+            thin: 0,
         };
-        assert_eq!(p.to_string(), "walk:768:10");
-        assert_eq!("walk:768:10".parse::<FramePolicy>(), Ok(p));
+        assert_eq!(p.to_string(), "detail:768:10:0");
+        assert_eq!("detail:768:10:0".parse::<FramePolicy>(), Ok(p));
         assert_eq!(
-            "walk:512".parse::<FramePolicy>(),
-            Ok(FramePolicy::Walk {
+            "detail:512".parse::<FramePolicy>(),
+            Ok(FramePolicy::Detail {
                 max_side: 512,
-                band: WALK_BAND
+                band: DETAIL_BAND,
+                thin: DETAIL_THIN,
             })
         );
-        assert_eq!(FramePolicy::WALK.to_string(), "walk");
-        for bad in ["walk:100", "walk:512:-1", "walk:512:x", "walk:512:10:1"] {
+        assert_eq!(FramePolicy::DETAIL.to_string(), "detail");
+        for bad in [
+            "detail:100",
+            "detail:512:10",
+            "detail:512:-1:2",
+            "detail:512:x:2",
+            "detail:512:10:2:1",
+            "walk",
+        ] {
             assert!(bad.parse::<FramePolicy>().is_err(), "{bad}");
         }
     }

@@ -39,7 +39,9 @@ mod frame;
 pub mod noise;
 mod predictor;
 
-pub use frame::{FRAME_STEP, FramePolicy, ModelFrame, WALK_BAND};
+pub use frame::{
+    DETAIL_BAND, DETAIL_THIN, FRAME_STEP, FramePolicy, ModelFrame, obstacle_thickness,
+};
 pub use predictor::{MaskKind, PredictError, Prediction, Predictor};
 
 /// The side of the square input and output the shipped model works at.

@@ -293,7 +293,7 @@ impl Predictor {
     }
 
     /// The frame a `width × height` map is predicted in before a query is known
-    /// ([`FramePolicy::Walk`] decides per query: [`Self::frame_for`]).
+    /// ([`FramePolicy::Detail`] decides per query: [`Self::frame_for`]).
     pub fn frame(&self, width: usize, height: usize) -> ModelFrame {
         ModelFrame::with_policy(width, height, self.frame_policy())
     }
@@ -324,12 +324,15 @@ impl Predictor {
         let large = w.max(h) > MODEL_SIDE;
         // The walk channel, on the planning grid at its own resolution, when the model reads
         // it or the policy decides by it: computed once for both.
-        let walk = (self.channels == WALK_INPUT_CHANNELS
-            || (large && matches!(policy, FramePolicy::Walk { .. })))
-        .then(|| cnrrt_dataset::walk_channel_and_steps(grid, start, goal));
+        let by_content = large && matches!(policy, FramePolicy::Detail { .. });
+        let walk = (self.channels == WALK_INPUT_CHANNELS || by_content)
+            .then(|| cnrrt_dataset::walk_channel_and_steps(grid, start, goal));
         let frame = match &walk {
-            Some((channel, steps)) => ModelFrame::for_walk(w, h, policy, channel, *steps),
-            None => ModelFrame::for_query(grid, start, goal, policy),
+            Some((channel, steps)) if by_content => {
+                let thickness = crate::frame::obstacle_thickness(grid);
+                ModelFrame::for_content(w, h, policy, channel, *steps, thickness)
+            }
+            _ => ModelFrame::with_policy(w, h, policy),
         };
         let model_grid = frame.grid(grid);
         let mut input =

@@ -184,7 +184,7 @@ fn the_size_rule_squashes_small_maps_and_runs_large_ones_natively() {
 }
 
 #[test]
-fn the_walk_rule_predicts_as_the_plain_policy_it_chooses() {
+fn the_detail_rule_predicts_as_the_plain_policy_it_chooses() {
     // A 448 map of walls 8 rows apart, open at alternate ends: the query down its winding
     // corridor is channelled (native); across an open map every staircase ties (squash).
     // Each prediction equals the plain policy's, reports its frame, and differs from the
@@ -208,7 +208,7 @@ fn the_walk_rule_predicts_as_the_plain_policy_it_chooses() {
             FramePolicy::Squash,
         ),
     ];
-    let by_rule = shipped().clone().with_frame_policy(FramePolicy::WALK);
+    let by_rule = shipped().clone().with_frame_policy(FramePolicy::DETAIL);
     for (map, s, g, plain) in cases {
         let a = by_rule.predict(map, &s, &g).unwrap();
         let chosen = by_rule.frame_for(map, &s, &g);

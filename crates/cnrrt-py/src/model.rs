@@ -29,8 +29,8 @@ fn load(explicit: Option<&Path>) -> Result<Predictor, cnrrt::PlanError> {
     Ok(predictor)
 }
 
-/// A frame policy by name (`squash`, `native`, `native:N`, `auto`, `auto:S`, `auto:S:N`, `walk`,
-/// `walk:N`, `walk:N:B`) as a
+/// A frame policy by name (`squash`, `native`, `native:N`, `auto`, `auto:S`, `auto:S:N`,
+/// `detail`, `detail:N`, `detail:N:B:T`) as a
 /// `PlanError` when unknown.
 pub(crate) fn frame_policy(name: &str) -> PyResult<FramePolicy> {
     name.parse::<FramePolicy>()
@@ -45,9 +45,10 @@ pub(crate) fn frame_policy(name: &str) -> PyResult<FramePolicy> {
 /// repository's shipped model is found from any directory). ``Model(path)`` loads that file. ``frame`` says how a map larger than 224
 /// cells a side is shown to the model: ``"squash"`` (the default), ``"native"``,
 /// ``"native:N"``, ``"auto"`` (squash up to 512 a side, native up to 1024 above;
-/// ``"auto:S"`` squashes up to S), or ``"walk"`` (native up to 1024 when the query's
-/// shortest walks run in a narrow band, as through a maze, squashed otherwise; ``"walk:N:B"``
-/// up to N a side and a band of B cells).
+/// ``"auto:S"`` squashes up to S), or ``"detail"`` (native up to 1024 where squashing would lose
+/// detail the query needs: its shortest walks run in a narrow band, as through a maze, or the
+/// obstacles are thin; squashed otherwise; ``"detail:N:B:T"`` up to N a side, a band of B
+/// cells, obstacles of T squashed cells).
 ///
 /// A file is loaded once per process; later ``Model`` objects and ``plan`` calls on the same
 /// file share it. Raises ``ModelError`` when no model is found or it cannot be loaded.
@@ -84,7 +85,7 @@ impl Model {
     }
 
     /// How maps larger than 224 cells a side are framed: ``"squash"``, ``"native:N"`` or
-    /// ``"auto:S"`` / ``"auto:S:N"`` or ``"walk"`` / ``"walk:N"`` / ``"walk:N:B"``.
+    /// ``"auto:S"`` / ``"auto:S:N"`` or ``"detail"`` / ``"detail:N"`` / ``"detail:N:B:T"``.
     #[getter]
     fn frame(&self) -> String {
         self.predictor.frame_policy().to_string()

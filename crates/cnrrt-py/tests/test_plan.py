@@ -289,7 +289,7 @@ def test_overrides_take_effect(prepared):
         alpha_explore=0.1, alpha_pred=0.7, rescue_after=50, rescue_region="path-region", shortcut=True,
     )  # fmt: skip
     check_result(m, tuned, start, goal, "convex-neural-rrt-star", "paper", 2, True)
-    for frame in ("squash", "native", "native:448", "auto", "auto:300:448", "walk", "walk:448:10"):
+    for frame in ("squash", "native", "native:448", "auto", "auto:300:448", "detail", "detail:448:10:0"):
         r = m.plan(start, goal, "neural-rrt-star", profile="paper", frame=frame, neural_alpha=0.8)
         check_result(m, r, start, goal, "neural-rrt-star", "paper", 0, True)
 
@@ -318,6 +318,6 @@ def test_model_objects(shipped_model):
     assert cnrrt.Model(str(SHIPPED_MODEL), "native:300").frame == "native:300"
     assert cnrrt.Model(str(SHIPPED_MODEL), frame="auto").frame == "auto:512"
     assert cnrrt.Model(str(SHIPPED_MODEL), "auto:300:768").frame == "auto:300:768"
-    assert cnrrt.Model(str(SHIPPED_MODEL), frame="walk").frame == "walk"
-    assert cnrrt.Model(str(SHIPPED_MODEL), "walk:512:20").frame == "walk:512:20"
+    assert cnrrt.Model(str(SHIPPED_MODEL), frame="detail").frame == "detail"
+    assert cnrrt.Model(str(SHIPPED_MODEL), "detail:512:20:0").frame == "detail:512:20:0"
     assert cnrrt.Model().path  # found by the lookup

@@ -65,9 +65,13 @@ pub struct FramesArgs {
     /// The guidance model (an ONNX file whose input size is free).
     #[arg(long, default_value = "fixtures/models/guidance.onnx")]
     pub model: PathBuf,
-    /// Frame policies (comma-separated: squash, native, native:N, auto, auto:S, walk,
-    /// walk:N, walk:N:B).
-    #[arg(long, value_delimiter = ',', default_value = "squash,native,auto,walk")]
+    /// Frame policies (comma-separated: squash, native, native:N, auto, auto:S, detail,
+    /// detail:N, detail:N:B:T).
+    #[arg(
+        long,
+        value_delimiter = ',',
+        default_value = "squash,native,auto,detail"
+    )]
     pub frames: Vec<FramePolicy>,
     /// The large maps: tune, eval or held-out.
     #[arg(long, default_value = "held-out")]

@@ -35,7 +35,7 @@ pub struct GuidanceArgs {
     #[arg(long, default_value = "eval")]
     pub collection: Collection,
     /// Frame policies for maps larger than 224 (comma-separated: squash, native, native:N,
-    /// auto, auto:S, walk, walk:N:B).
+    /// auto, auto:S, detail, detail:N:B:T).
     #[arg(
         long,
         value_delimiter = ',',
