@@ -18,8 +18,10 @@
 //! whose file leaves height and width free (as `training/train.py` exports it) also runs on
 //! larger frames. Maps of another size are fitted to the model by [`ModelFrame`] under a
 //! [`FramePolicy`]: padding small maps, and for large ones either downscaling
-//! ([`FramePolicy::Squash`], the default) or running at the map's own resolution
-//! ([`FramePolicy::Native`]).
+//! ([`FramePolicy::Squash`], the default), running at the map's own resolution
+//! ([`FramePolicy::Native`]), or choosing between the two by the map's size
+//! ([`FramePolicy::BySize`]) or by what the query needs ([`FramePolicy::Detail`]: native
+//! where its shortest walks are channelled or the obstacles are thin).
 //!
 //! ```no_run
 //! use cnrrt_core::Point;
