@@ -137,7 +137,7 @@ class Map:
         bool/integer array, non-zero inside, or a PNG/PGM whose light pixels are inside),
         used as given; without it a learned planner runs ``model`` (a ``Model``, a path, or
         ``None`` for the shipped model, found as the command finds it) with ``frame``
-        (``"squash"``, ``"native"``, ``"native:N"``, ``"auto"``). The other planners ignore ``mask``,
+        (``"squash"``, ``"native"``, ``"native:N"``, ``"auto"``, ``"detail"``; see ``Model``). The other planners ignore ``mask``,
         ``model`` and ``frame``; LTA* does not use the seed or RRT*'s settings (they are still
         checked).
 

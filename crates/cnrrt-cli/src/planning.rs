@@ -36,7 +36,9 @@ pub struct PlanArgs {
     /// auto (squash up to 512 a side, native above; auto:S squashes up to S), or detail
     /// (native where squashing loses detail the query needs: its shortest walks run in a band
     /// of at most 30 cells, as through a maze, or the obstacles average at most 2 squashed
-    /// cells across; squash otherwise; detail:N:B:T sets the side, band and thickness).
+    /// cells across; squash otherwise; detail:N caps the native side at N, detail:N:B:T also
+    /// sets the band B in cells and the thickness T in squashed cells, 0 switching a test
+    /// off).
     #[arg(long)]
     pub frame: Option<String>,
     /// practical (default: budgets that follow the map, the completeness share, path

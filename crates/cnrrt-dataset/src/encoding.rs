@@ -81,8 +81,8 @@ pub fn walk_channel(grid: &OccupancyGrid, start: &Point, goal: &Point) -> Vec<u8
 
 /// [`walk_channel`] and the fewest start–goal steps it measures detours from (`None` when
 /// no walk joins them or either lies outside the map): a cell's byte is 255 exactly when it
-/// lies on a walk of that many steps. The predictor's `walk` frame policy reads both
-/// (`cnrrt_predict::FramePolicy::Walk`).
+/// lies on a walk of that many steps. The predictor's `detail` frame policy reads both
+/// (`cnrrt_predict::FramePolicy::Detail`).
 ///
 /// ```
 /// use cnrrt_core::Point;

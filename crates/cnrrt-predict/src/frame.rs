@@ -106,6 +106,12 @@ impl FramePolicy {
         thin: DETAIL_THIN,
     };
 
+    /// Whether this policy reads the map's [`obstacle_thickness`] (a
+    /// [`FramePolicy::Detail`] whose thickness test is on).
+    pub fn needs_thickness(self) -> bool {
+        matches!(self, FramePolicy::Detail { thin, .. } if thin > 0)
+    }
+
     /// The plain policy this one applies to a map whose longest side is `longest`, before a
     /// query is known ([`FramePolicy::Detail`] squashes then; [`ModelFrame::for_query`]
     /// decides with the query).
@@ -181,8 +187,8 @@ impl std::str::FromStr for FramePolicy {
         let bad = || {
             format!(
                 "unknown frame policy {s:?}; expected squash, native, native:N, auto, auto:S, \
-                 auto:S:N, detail, detail:N or detail:N:B:T (S and N >= 224, B and T whole \
-                 numbers of cells)"
+                 auto:S:N, detail, detail:N or detail:N:B:T (S and N >= 224; B a whole number \
+                 of map cells and T of squashed frame cells, 0 to switch that test off)"
             )
         };
         let side = |n: &str| n.parse::<usize>().ok().filter(|&n| n >= MODEL_SIDE);
@@ -231,8 +237,10 @@ impl std::str::FromStr for FramePolicy {
 /// The mean thickness of a grid's obstacles, in cells: twice the occupied cells over their
 /// edges with free cells (each edge between an occupied and a free cell, 4-neighbours inside
 /// the grid, counts once). A wall `t` cells thick and `L` long has `t·L` cells and `2·L`
-/// such edges, so this is `t`; a solid block counts its perimeter only. `None` when no
-/// occupied cell touches a free one. One pass over the grid.
+/// such edges, so this is `t`; a solid block counts its perimeter only. Only edges inside the
+/// grid count, so an obstacle along the map's border (where planners see obstacles too)
+/// counts as if it went on past it: a border wall `t` thick counts `2t`. `None` when no
+/// occupied cell touches a free one. One pass over the grid, row by row.
 ///
 /// ```
 /// use cnrrt_grid::OccupancyGrid;
@@ -243,16 +251,14 @@ impl std::str::FromStr for FramePolicy {
 /// assert_eq!(obstacle_thickness(&OccupancyGrid::new(10, 10).unwrap()), None);
 /// ```
 pub fn obstacle_thickness(grid: &OccupancyGrid) -> Option<f64> {
-    let (w, cells) = (grid.width(), grid.cells());
+    let rows: Vec<&[bool]> = grid.cells().chunks_exact(grid.width()).collect();
     let (mut occupied, mut edges) = (0u64, 0u64);
-    for (i, &here) in cells.iter().enumerate() {
-        occupied += u64::from(here);
-        // The edge to the right and the edge below, each once.
-        if (i + 1) % w != 0 && here != cells[i + 1] {
-            edges += 1;
-        }
-        if i + w < cells.len() && here != cells[i + w] {
-            edges += 1;
+    for (r, row) in rows.iter().enumerate() {
+        occupied += row.iter().filter(|&&c| c).count() as u64;
+        // The edges to the right within the row, and those to the row below, each once.
+        edges += row.windows(2).filter(|p| p[0] != p[1]).count() as u64;
+        if let Some(below) = rows.get(r + 1) {
+            edges += row.iter().zip(*below).filter(|(a, b)| a != b).count() as u64;
         }
     }
     (edges > 0).then(|| 2.0 * occupied as f64 / edges as f64)
@@ -297,7 +303,9 @@ impl ModelFrame {
         Self::with_policy(width, height, FramePolicy::Squash)
     }
 
-    /// The frame `policy` gives a `width × height` map.
+    /// The frame `policy` gives a `width × height` map before a query is known: a
+    /// [`FramePolicy::Detail`] squashes here, and decides with the query in
+    /// [`Self::for_query`] (which the predictor uses).
     pub fn with_policy(width: usize, height: usize, policy: FramePolicy) -> Self {
         let longest = width.max(height) as f64;
         match policy.for_side(width.max(height)) {
@@ -337,7 +345,8 @@ impl ModelFrame {
     /// use cnrrt_grid::OccupancyGrid;
     /// use cnrrt_predict::{FramePolicy, ModelFrame};
     /// // Walls 8 rows apart, open at alternate ends: one corridor winds from top to bottom,
-    /// // a band one walk wide, so the query down it runs natively.
+    /// // its shortest walks in a band about 7 cells wide, so the query down it runs
+    /// // natively (the thickness test switched off: these one-cell walls are thin too).
     /// let band_only = FramePolicy::Detail { max_side: 1024, band: 30, thin: 0 };
     /// let maze = OccupancyGrid::from_fn(448, 448, |r, c| {
     ///     r % 8 == 7 && if r % 16 == 7 { c < 440 } else { c > 7 }
@@ -366,8 +375,8 @@ impl ModelFrame {
         match policy {
             FramePolicy::Detail { .. } if width.max(height) > MODEL_SIDE => {
                 let (walk, steps) = cnrrt_dataset::walk_channel_and_steps(grid, start, goal);
-                let thickness = obstacle_thickness(grid);
-                Self::for_content(width, height, policy, &walk, steps, thickness)
+                let thickness = policy.needs_thickness().then(|| obstacle_thickness(grid));
+                Self::for_content(width, height, policy, &walk, steps, thickness.flatten())
             }
             _ => Self::with_policy(width, height, policy),
         }
@@ -380,7 +389,7 @@ impl ModelFrame {
     /// cells at the channel's peak (255: on some shortest walk) number at most `band` ×
     /// `steps` (a channelled walk; not when no walk joins start and goal), or when
     /// `thickness` is at most `thin` × the squashing scale (thin obstacles); squashed
-    /// otherwise. Other policies ignore the content. The predictor computes the channel once
+    /// otherwise, and for a query whose start and goal share a cell (no walk to follow). Other policies ignore the content. The predictor computes the channel once
     /// for both this and the model's input.
     pub fn for_content(
         width: usize,
@@ -401,7 +410,7 @@ impl ModelFrame {
         let squash = Self::with_policy(width, height, FramePolicy::Squash);
         let on_shortest = walk.iter().filter(|&&b| b == u8::MAX).count() as u64;
         let channelled = steps.is_some_and(|steps| {
-            band > 0 && on_shortest <= u64::from(band) * u64::from(steps.max(1))
+            band > 0 && steps > 0 && on_shortest <= u64::from(band) * u64::from(steps)
         });
         let thin_obstacles =
             thickness.is_some_and(|t| thin > 0 && t <= f64::from(thin) * squash.scale);
@@ -649,8 +658,9 @@ mod tests {
     fn detail_runs_natively_exactly_when_the_shortest_walks_are_channelled() {
         // Rooms of random widths joined by one-cell doors at random rows, some with a second
         // door: the band of shortest walks is narrow where one door decides the route and
-        // wider where walks tie. The reference counts, per cell, the walks through it by
-        // its own two breadth-first searches.
+        // wider where walks tie. The reference marks the cells on some shortest walk (steps
+        // from start plus steps to goal equal to the fewest) by two breadth-first searches
+        // of its own.
         let mut state = 0x2545_f491_4f6c_dd1du64;
         let mut next = |n: usize| {
             state ^= state << 13;
@@ -778,6 +788,14 @@ mod tests {
         let board = OccupancyGrid::from_fn(4, 4, |r, c| (r + c) % 2 == 0).unwrap();
         // 8 occupied cells, 24 inner edges, all mixed.
         assert_eq!(obstacle_thickness(&board), Some(16.0 / 24.0));
+        // Walls that touch the side borders, on an odd width: a row's last cell and the
+        // next row's first must not count as neighbours. Two walls 3 and 1 thick across 7
+        // columns: 28 cells, 4 × 7 edges with free rows.
+        let walls = OccupancyGrid::from_fn(7, 9, |r, _| (2..5).contains(&r) || r == 7).unwrap();
+        assert_eq!(obstacle_thickness(&walls), Some(2.0));
+        // Alternate cells of a one-row grid of odd width: no wrap to count.
+        let row = OccupancyGrid::from_fn(5, 1, |_, c| c % 2 == 0).unwrap();
+        assert_eq!(obstacle_thickness(&row), Some(6.0 / 4.0));
         assert_eq!(
             obstacle_thickness(&OccupancyGrid::from_fn(5, 5, |_, _| true).unwrap()),
             None
@@ -791,9 +809,24 @@ mod tests {
         let (s, g) = (Point::new(10.0, 10.0), Point::new(400.0, 10.0));
         let f = ModelFrame::for_query(&walled, &s, &g, FramePolicy::DETAIL);
         assert_eq!(f, ModelFrame::new(448, 448));
-        // Outside the map: squash as well.
-        let f = ModelFrame::for_query(&walled, &Point::new(-5.0, 0.0), &g, FramePolicy::DETAIL);
-        assert_eq!(f, ModelFrame::new(448, 448));
+        // Outside the map, or start and goal in one cell: no walk to follow, so squash,
+        // where a query through the same maze runs natively.
+        let band_only = FramePolicy::Detail {
+            max_side: 1024,
+            band: DETAIL_BAND,
+            thin: 0,
+        };
+        let maze = OccupancyGrid::from_fn(448, 448, |r, c| {
+            r % 8 == 7 && if r % 16 == 7 { c < 440 } else { c > 7 }
+        })
+        .unwrap();
+        let (top, bottom) = (Point::new(2.0, 2.0), Point::new(2.0, 445.0));
+        let inside = ModelFrame::for_query(&maze, &top, &bottom, band_only);
+        assert_eq!(inside.scale(), 1.0);
+        for (a, b) in [(Point::new(-5.0, 2.0), bottom), (top, top)] {
+            let f = ModelFrame::for_query(&maze, &a, &b, band_only);
+            assert_eq!(f, ModelFrame::new(448, 448), "{a:?} {b:?}");
+        }
         // A map no larger than 224, thin walls and all: the one frame every policy gives it.
         let small = OccupancyGrid::from_fn(200, 100, |r, _| r == 50).unwrap();
         let f = ModelFrame::for_query(&small, &s, &Point::new(150.0, 10.0), FramePolicy::DETAIL);

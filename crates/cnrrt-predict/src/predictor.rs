@@ -329,7 +329,9 @@ impl Predictor {
             .then(|| cnrrt_dataset::walk_channel_and_steps(grid, start, goal));
         let frame = match &walk {
             Some((channel, steps)) if by_content => {
-                let thickness = crate::frame::obstacle_thickness(grid);
+                let thickness = (policy.needs_thickness())
+                    .then(|| crate::frame::obstacle_thickness(grid))
+                    .flatten();
                 ModelFrame::for_content(w, h, policy, channel, *steps, thickness)
             }
             _ => ModelFrame::with_policy(w, h, policy),

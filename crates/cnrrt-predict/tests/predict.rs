@@ -185,42 +185,48 @@ fn the_size_rule_squashes_small_maps_and_runs_large_ones_natively() {
 
 #[test]
 fn the_detail_rule_predicts_as_the_plain_policy_it_chooses() {
-    // A 448 map of walls 8 rows apart, open at alternate ends: the query down its winding
-    // corridor is channelled (native); across an open map every staircase ties (squash).
-    // Each prediction equals the plain policy's, reports its frame, and differs from the
-    // other policy's.
+    // A 448 map of one-cell walls 8 rows apart, open at alternate ends: the query down its
+    // winding corridor is channelled, and its walls are thin (native by either test, so the
+    // band test alone is checked too); across an open map every staircase ties and nothing
+    // is thin (squash). Each prediction equals the plain policy's, reports its frame, and
+    // differs from the other policy's.
     let maze = OccupancyGrid::from_fn(448, 448, |r, c| {
         r % 8 == 7 && if r % 16 == 7 { c < 440 } else { c > 7 }
     })
     .unwrap();
     let open = OccupancyGrid::new(448, 448).unwrap();
+    let band_only = FramePolicy::Detail {
+        max_side: 1024,
+        band: cnrrt_predict::DETAIL_BAND,
+        thin: 0,
+    };
+    let (top, bottom, corner) = (
+        Point::new(2.0, 2.0),
+        Point::new(2.0, 445.0),
+        Point::new(445.0, 445.0),
+    );
     let cases = [
-        (
-            &maze,
-            Point::new(2.0, 2.0),
-            Point::new(2.0, 445.0),
-            FramePolicy::NATIVE,
-        ),
-        (
-            &open,
-            Point::new(2.0, 2.0),
-            Point::new(445.0, 445.0),
-            FramePolicy::Squash,
-        ),
+        (&maze, bottom, FramePolicy::DETAIL, FramePolicy::NATIVE),
+        (&maze, bottom, band_only, FramePolicy::NATIVE),
+        (&open, corner, FramePolicy::DETAIL, FramePolicy::Squash),
     ];
-    let by_rule = shipped().clone().with_frame_policy(FramePolicy::DETAIL);
-    for (map, s, g, plain) in cases {
-        let a = by_rule.predict(map, &s, &g).unwrap();
-        let chosen = by_rule.frame_for(map, &s, &g);
+    for (map, g, rule, plain) in cases {
+        let by_rule = shipped().clone().with_frame_policy(rule);
+        let a = by_rule.predict(map, &top, &g).unwrap();
+        let chosen = by_rule.frame_for(map, &top, &g);
         assert_eq!(a.frame(), Some(&chosen));
-        assert_eq!(chosen, ModelFrame::with_policy(448, 448, plain), "{plain}");
+        assert_eq!(
+            chosen,
+            ModelFrame::with_policy(448, 448, plain),
+            "{rule} {plain}"
+        );
         let plain_prediction = shipped()
             .clone()
             .with_frame_policy(plain)
-            .predict(map, &s, &g);
+            .predict(map, &top, &g);
         assert!(
             same_probabilities(&a, &plain_prediction.unwrap()),
-            "{plain}"
+            "{rule} {plain}"
         );
         let other = match plain {
             FramePolicy::Squash => FramePolicy::NATIVE,
@@ -229,10 +235,10 @@ fn the_detail_rule_predicts_as_the_plain_policy_it_chooses() {
         let other_prediction = shipped()
             .clone()
             .with_frame_policy(other)
-            .predict(map, &s, &g);
+            .predict(map, &top, &g);
         assert!(
             !same_probabilities(&a, &other_prediction.unwrap()),
-            "{plain}"
+            "{rule} {plain}"
         );
     }
 }

@@ -284,7 +284,7 @@ impl Map {
     /// region for a learned planner (an ``(H, W)`` bool/integer array, non-zero inside, or a
     /// PNG/PGM whose light pixels are inside), used as given; without it a learned planner
     /// runs ``model`` (a ``Model``, a path, or ``None`` for the shipped model, found as the
-    /// command finds it) with ``frame`` (``"squash"``, ``"native"``, ``"native:N"``, ``"auto"``).
+    /// command finds it) with ``frame`` (``"squash"``, ``"native"``, ``"native:N"``, ``"auto"``, ``"detail"``; see ``Model``).
     ///
     /// An unreachable goal is a result with ``success`` false. A bad query, option, name or
     /// mask raises ``PlanError``; a missing model ``ModelError``. The GIL is released while

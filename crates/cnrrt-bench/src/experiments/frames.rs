@@ -241,7 +241,7 @@ pub fn frames(args: FramesArgs) -> Result<(), Failure> {
     };
     let describe = match args.sets {
         FrameSets::Tune => format!(
-            "The tuning collection's large maps, for choosing: generated planning grids scaled up 1×, 2× and 4× (`movingai-*`, named by their size, margin 0) and synthetic family maps drawn at 448 and 896 cells a side (`large-*`, margin 2); {} of each",
+            "The tuning collection's large maps, for choosing: generated 224 planning grids scaled up 1×, 2× and 4× (`movingai-256`, `-512`, `-1024`, named after the street maps they stand in for: 224, 448 and 896 cells a side, margin 0) and synthetic family maps drawn at 448 and 896 cells a side (`large-*`, margin 2); {} of each",
             args.maps
         ),
         FrameSets::Eval => format!(

@@ -528,12 +528,12 @@ pub fn guidance(args: GuidanceArgs) -> Result<(), Failure> {
     )?;
     writeln!(
         md,
-        "{} ({} queries per size, margin 0). Inference is the median per query (its first run at a new frame size includes optimising the plan for that size); Neural RRT* and Neural Informed RRT* use the path region, Convex-Neural RRT* the waypoint region.\n",
+        "{} ({} queries per size, margin 0). Run natively: the share of queries the policy framed at a finer scale than squashing into 224 × 224. Inference is the median per query (its first run at a new frame size includes optimising the plan for that size); Neural RRT* and Neural Informed RRT* use the path region, Convex-Neural RRT* the waypoint region.\n",
         match collection {
             Collection::Eval =>
                 "The Berlin street maps of `fixtures/movingai`, their longest queries. Berlin is a training city (the dataset crops 224 × 224 windows from its 256, 512 and 1024 maps), so these maps are not held out; Boston and Paris are (the city-crop family above)",
             Collection::Tune =>
-                "The tuning collection's stand-ins for street maps: generated planning grids scaled up 1×, 2× and 4× (`movingai-*`, named by their size), and synthetic family maps drawn at 448 and 896 cells a side (`large-*`, margin 2)",
+                "The tuning collection's stand-ins for street maps: generated 224 planning grids scaled up 1×, 2× and 4× (`movingai-256`, `-512`, `-1024`, named after the street maps they stand in for: 224, 448 and 896 cells a side), and synthetic family maps drawn at 448 and 896 cells a side (`large-*`, margin 2)",
         },
         large.iter().filter(|p| p.set == "movingai-1024").count()
     )?;
