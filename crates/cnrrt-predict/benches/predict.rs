@@ -1,10 +1,11 @@
 //! Inference on one 224×224 map (the paper's query size), on one core, the walk channel a
 //! four-channel model reads, and the model load; the walk channel and the squashed inference
-//! on the 1024² Berlin street map too, where the walk's two searches cover a million cells.
+//! on the 1024² Berlin street map too, where the walk's two searches cover a million cells,
+//! with the `detail` frame rule's decision beside it (`predict_1024/detail`).
 //! The model is `fixtures/models/guidance.onnx`, or the file named by `CNRRT_BENCH_MODEL`.
 use cnrrt_core::Point;
 use cnrrt_grid::OccupancyGrid;
-use cnrrt_predict::Predictor;
+use cnrrt_predict::{FramePolicy, Predictor};
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
 use std::path::PathBuf;
@@ -73,7 +74,20 @@ fn inference(c: &mut Criterion) {
     large.bench_function("squash", |b| {
         b.iter(|| predictor.predict(black_box(&berlin), &from, &to).unwrap())
     });
+    // The detail rule squashes this query too (a wide band of walks, thick blocks): the
+    // difference from `squash` is what the rule's decision costs.
+    let detail = predictor.clone().with_frame_policy(FramePolicy::DETAIL);
+    assert_eq!(
+        detail.frame_for(&berlin, &from, &to).scale(),
+        1024.0 / 224.0
+    );
+    large.bench_function("detail", |b| {
+        b.iter(|| detail.predict(black_box(&berlin), &from, &to).unwrap())
+    });
     large.finish();
+    c.bench_function("obstacle_thickness_1024", |b| {
+        b.iter(|| cnrrt_predict::obstacle_thickness(black_box(&berlin)))
+    });
     let mut group = c.benchmark_group("predictor_load");
     group.sample_size(10);
     group.bench_function("load_and_optimise", |b| {

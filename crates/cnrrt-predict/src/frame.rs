@@ -251,14 +251,22 @@ impl std::str::FromStr for FramePolicy {
 /// assert_eq!(obstacle_thickness(&OccupancyGrid::new(10, 10).unwrap()), None);
 /// ```
 pub fn obstacle_thickness(grid: &OccupancyGrid) -> Option<f64> {
+    // Per row, sums of 0/1 bytes in u32 (a row is shorter than 2³²), which the compiler
+    // vectorises; a row's edges to the right, then its edges to the row below.
+    let ones = |cells: &[bool]| cells.iter().map(|&c| u32::from(c)).sum::<u32>();
+    let differ = |a: &[bool], b: &[bool]| {
+        a.iter()
+            .zip(b)
+            .map(|(&x, &y)| u32::from(x ^ y))
+            .sum::<u32>()
+    };
     let rows: Vec<&[bool]> = grid.cells().chunks_exact(grid.width()).collect();
     let (mut occupied, mut edges) = (0u64, 0u64);
     for (r, row) in rows.iter().enumerate() {
-        occupied += row.iter().filter(|&&c| c).count() as u64;
-        // The edges to the right within the row, and those to the row below, each once.
-        edges += row.windows(2).filter(|p| p[0] != p[1]).count() as u64;
+        occupied += u64::from(ones(row));
+        edges += u64::from(differ(&row[1..], &row[..row.len() - 1]));
         if let Some(below) = rows.get(r + 1) {
-            edges += row.iter().zip(*below).filter(|(a, b)| a != b).count() as u64;
+            edges += u64::from(differ(row, below));
         }
     }
     (edges > 0).then(|| 2.0 * occupied as f64 / edges as f64)
@@ -408,7 +416,10 @@ impl ModelFrame {
             return Self::with_policy(width, height, policy);
         };
         let squash = Self::with_policy(width, height, FramePolicy::Squash);
-        let on_shortest = walk.iter().filter(|&&b| b == u8::MAX).count() as u64;
+        // In blocks of 0/1 sums that fit u32 and vectorise.
+        let on_shortest: u64 = (walk.chunks(1 << 20))
+            .map(|block| u64::from(block.iter().map(|&b| u32::from(b == u8::MAX)).sum::<u32>()))
+            .sum();
         let channelled = steps.is_some_and(|steps| {
             band > 0 && steps > 0 && on_shortest <= u64::from(band) * u64::from(steps)
         });

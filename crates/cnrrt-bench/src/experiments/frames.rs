@@ -20,7 +20,8 @@ use std::path::{Path, PathBuf};
 /// The first seed of the held-out large sample: past every seed range the project draws
 /// elsewhere (the dataset's 10 000–12 499, the tuning collection's 50 000–76 999,
 /// `large-896`'s 86 000+, `cnrrt-bench gap`'s 90 000+, `scripts/region_walk_probe.py`'s
-/// 91 001+). The 1024 maps start 1 000 seeds later.
+/// 91 001+). The 1024 maps start 1 000 seeds later. `scripts/frame_policies.sh` draws a
+/// second sample from 97 000 (`--first-seed`).
 pub const FIRST_SEED: u64 = 95_000;
 
 /// Which large maps `cnrrt-bench frames` runs on.
@@ -30,7 +31,8 @@ pub enum FrameSets {
     Tune,
     /// The evaluation collection's: the Berlin street maps and `large-896`.
     Eval,
-    /// Fresh synthetic family maps at 512 and 1024 a side ([`FIRST_SEED`] on).
+    /// Fresh synthetic family maps at 512 and 1024 a side (`--first-seed` on, [`FIRST_SEED`]
+    /// by default).
     HeldOut,
 }
 
@@ -83,6 +85,10 @@ pub struct FramesArgs {
     /// Seeds per planner and problem.
     #[arg(long, default_value_t = 3)]
     pub seeds: u64,
+    /// The held-out sample's first seed (its 1024 maps start 1 000 later); it must not meet
+    /// a seed used elsewhere.
+    #[arg(long, default_value_t = FIRST_SEED)]
+    pub first_seed: u64,
     /// The script that runs this, named beside the command in the output.
     #[arg(long)]
     pub made_by: Option<String>,
@@ -91,18 +97,22 @@ pub struct FramesArgs {
     pub out: PathBuf,
 }
 
-/// The held-out large sample: `maps` synthetic family maps at 512 and at 1024 cells a side
-/// (the families in turn, margin 2), seeds [`FIRST_SEED`] and [`FIRST_SEED`] + 1 000 on.
-pub fn held_out_large(maps: usize) -> Result<Vec<SetProblem>, Failure> {
-    let mut out = large_family_problems(512, FIRST_SEED, maps)?;
-    out.extend(large_family_problems(1024, FIRST_SEED + 1_000, maps)?);
+/// A held-out large sample: `maps` synthetic family maps at 512 and at 1024 cells a side
+/// (the families in turn, margin 2), seeds `first_seed` and `first_seed` + 1 000 on.
+pub fn held_out_large(maps: usize, first_seed: u64) -> Result<Vec<SetProblem>, Failure> {
+    let mut out = large_family_problems(512, first_seed, maps)?;
+    out.extend(large_family_problems(1024, first_seed + 1_000, maps)?);
     Ok(out)
 }
 
 /// The problems of `sets`: every set whose maps are larger than 224.
-fn large_problems(sets: FrameSets, maps: usize) -> Result<Vec<SetProblem>, Failure> {
+fn large_problems(
+    sets: FrameSets,
+    maps: usize,
+    first_seed: u64,
+) -> Result<Vec<SetProblem>, Failure> {
     let collection = match sets {
-        FrameSets::HeldOut => return held_out_large(maps),
+        FrameSets::HeldOut => return held_out_large(maps, first_seed),
         FrameSets::Tune => Collection::Tune,
         FrameSets::Eval => Collection::Eval,
     };
@@ -221,7 +231,15 @@ pub fn frames(args: FramesArgs) -> Result<(), Failure> {
         )
         .into());
     }
-    let large = large_problems(args.sets, args.maps)?;
+    if args.maps > 1_000 {
+        return Err(format!(
+            "--maps {}: expected at most 1000 (the held-out 1024 maps start 1000 seeds after \
+             the 512 ones)",
+            args.maps
+        )
+        .into());
+    }
+    let large = large_problems(args.sets, args.maps, args.first_seed)?;
     let frames: Vec<String> = args.frames.iter().map(|f| f.to_string()).collect();
     let mut command = format!(
         "cargo run --release -p cnrrt-bench -- frames --model {} --frames {} --sets {} --maps {} --seeds {}",
@@ -231,6 +249,9 @@ pub fn frames(args: FramesArgs) -> Result<(), Failure> {
         args.maps,
         args.seeds
     );
+    if args.sets == FrameSets::HeldOut {
+        command.push_str(&format!(" --first-seed {}", args.first_seed));
+    }
     if let Some(script) = &args.made_by {
         command.push_str(&format!(" --made-by {script}"));
     }
@@ -251,8 +272,8 @@ pub fn frames(args: FramesArgs) -> Result<(), Failure> {
         FrameSets::HeldOut => format!(
             "A held-out sample: {} synthetic family maps (thin walls, mazes, curved obstacles, rooms, in turn) drawn at 512 and at 1024 cells a side, seeds {}+ and {}+, which no dataset, tuning set or committed file uses (margin 2)",
             args.maps,
-            FIRST_SEED,
-            FIRST_SEED + 1_000
+            args.first_seed,
+            args.first_seed + 1_000
         ),
     };
     let mut md = String::new();
@@ -274,7 +295,12 @@ pub fn frames(args: FramesArgs) -> Result<(), Failure> {
         "provenance": provenance(),
         "frames": runs,
     });
-    let stem = format!("frames-{}", args.sets);
+    let stem = match args.sets {
+        FrameSets::HeldOut if args.first_seed != FIRST_SEED => {
+            format!("frames-held-out-{}", args.first_seed)
+        }
+        sets => format!("frames-{sets}"),
+    };
     save(&args.out, &format!("{stem}.md"), &md)?;
     save(
         &args.out,
@@ -299,7 +325,7 @@ mod tests {
 
     #[test]
     fn the_held_out_large_sample_has_both_sizes_and_distinct_maps() {
-        let problems = held_out_large(4).unwrap();
+        let problems = held_out_large(4, FIRST_SEED).unwrap();
         for (set, side) in [("large-512", 512), ("large-1024", 1024)] {
             let here: Vec<_> = problems.iter().filter(|p| p.set == set).collect();
             assert_eq!(here.len(), 4, "{set}");
