@@ -157,7 +157,7 @@ enum Command {
     /// density and family, drawn from fresh seeds (gap.md and gap.json).
     Gap(experiments::gap::GapArgs),
     /// Frame policies for maps larger than 224 on the tuning, evaluation or a held-out set of
-    /// large maps (frames-{sets}.md and .json).
+    /// large maps (frames-{sets}.md and .json; frames-held-out-{seed} for another first seed).
     Frames(experiments::frames::FramesArgs),
     /// Loads a model and times its first two inferences in this fresh process (JSON on
     /// stdout; run by `guidance`).

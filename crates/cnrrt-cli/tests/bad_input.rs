@@ -337,7 +337,7 @@ fn bad_parameters_are_one_line_naming_the_parameter() {
         (&["--frame", "auto:100"], &["auto:100", "S and N >= 224"]),
         (
             &["--frame", "detail:512:x:2"],
-            &["detail:512:x:2", "B and T whole numbers"],
+            &["detail:512:x:2", "B a whole number of map cells"],
         ),
     ];
     for (extra, needles) in cases {

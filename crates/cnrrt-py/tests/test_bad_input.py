@@ -203,7 +203,7 @@ def test_bad_settings_are_plan_errors_for_every_planner(split, planner):
     expect_error(cnrrt.PlanError, lambda: plan(frame="sideways"), "frame policy", "squash")
     expect_error(cnrrt.PlanError, lambda: plan(frame="native:100"), "frame policy", "n >= 224")
     expect_error(cnrrt.PlanError, lambda: plan(frame="auto:100"), "frame policy", "s and n >= 224")
-    expect_error(cnrrt.PlanError, lambda: plan(frame="detail:512:x:2"), "frame policy", "b and t whole numbers")
+    expect_error(cnrrt.PlanError, lambda: plan(frame="detail:512:x:2"), "frame policy", "a whole number of map cells")
     expect_error(cnrrt.PlanError, lambda: plan(profile="fast"), "unknown profile", "paper or practical")
     expect_error(TypeError, lambda: plan(iterations=10.5))
 

@@ -85,14 +85,16 @@ pub struct FramesArgs {
     /// Seeds per planner and problem.
     #[arg(long, default_value_t = 3)]
     pub seeds: u64,
-    /// The held-out sample's first seed (its 1024 maps start 1 000 later); it must not meet
-    /// a seed used elsewhere.
+    /// The held-out sample's first seed (its 1024 maps start 1 000 later; `--sets held-out`
+    /// only). Nothing checks it against the seeds other sets use: choose one they do not
+    /// (see [`FIRST_SEED`]).
     #[arg(long, default_value_t = FIRST_SEED)]
     pub first_seed: u64,
     /// The script that runs this, named beside the command in the output.
     #[arg(long)]
     pub made_by: Option<String>,
-    /// Output folder for frames-{sets}.md and .json.
+    /// Output folder for frames-{sets}.md and .json (frames-held-out-{first seed} for a
+    /// held-out sample from another first seed).
     #[arg(long, default_value = "docs/results/frames")]
     pub out: PathBuf,
 }
@@ -219,7 +221,8 @@ pub(crate) fn frame_policy_table(
     Ok(serde_json::Value::Object(json))
 }
 
-/// Runs the policies on the chosen large maps and writes frames-{sets}.md and .json.
+/// Runs the policies on the chosen large maps and writes frames-{sets}.md and .json
+/// (frames-held-out-{first seed} for a held-out sample from another first seed).
 pub fn frames(args: FramesArgs) -> Result<(), Failure> {
     if args.maps == 0 || args.seeds == 0 || args.frames.is_empty() {
         return Err(format!(
@@ -231,11 +234,15 @@ pub fn frames(args: FramesArgs) -> Result<(), Failure> {
         )
         .into());
     }
-    if args.maps > 1_000 {
+    if args.sets == FrameSets::HeldOut
+        && (args.maps > 1_000 || args.first_seed.checked_add(2_000).is_none())
+    {
         return Err(format!(
-            "--maps {}: expected at most 1000 (the held-out 1024 maps start 1000 seeds after \
-             the 512 ones)",
-            args.maps
+            "--maps {} --first-seed {}: expected at most 1000 maps (the held-out 1024 maps \
+             start 1000 seeds after the 512 ones) and a first seed below {}",
+            args.maps,
+            args.first_seed,
+            u64::MAX - 2_000
         )
         .into());
     }
@@ -249,7 +256,7 @@ pub fn frames(args: FramesArgs) -> Result<(), Failure> {
         args.maps,
         args.seeds
     );
-    if args.sets == FrameSets::HeldOut {
+    if args.sets == FrameSets::HeldOut && args.first_seed != FIRST_SEED {
         command.push_str(&format!(" --first-seed {}", args.first_seed));
     }
     if let Some(script) = &args.made_by {
