@@ -381,6 +381,24 @@ pub fn collection_problems(
     Ok(out)
 }
 
+/// Checks that no two of `problems` share their planning grid: each is a map of its own
+/// (the held-out samples' tests).
+#[cfg(test)]
+pub(crate) fn assert_distinct_maps<'a>(problems: impl IntoIterator<Item = &'a SetProblem>) {
+    let problems: Vec<&SetProblem> = problems.into_iter().collect();
+    for (i, a) in problems.iter().enumerate() {
+        for b in &problems[i + 1..] {
+            assert_ne!(
+                a.posed.planning(),
+                b.posed.planning(),
+                "{} {}",
+                a.name,
+                b.name
+            );
+        }
+    }
+}
+
 /// A planner under a profile, with the practical numbers it uses (ablations change them).
 #[derive(Clone, Debug)]
 pub struct Variant {

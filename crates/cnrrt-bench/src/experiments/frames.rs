@@ -340,17 +340,7 @@ mod tests {
                 let grid = p.posed.planning();
                 assert_eq!((grid.width(), grid.height()), (side, side), "{}", p.name);
             }
-            for (i, a) in here.iter().enumerate() {
-                for b in &here[i + 1..] {
-                    assert_ne!(
-                        a.posed.planning(),
-                        b.posed.planning(),
-                        "{} {}",
-                        a.name,
-                        b.name
-                    );
-                }
-            }
+            crate::reliability::assert_distinct_maps(here);
         }
     }
 }

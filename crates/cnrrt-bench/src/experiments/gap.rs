@@ -325,17 +325,7 @@ mod tests {
         );
         assert_eq!(problems.len(), 3 * sets.len());
         // Each problem is a map of its own: no two share their planning grid.
-        for (i, a) in problems.iter().enumerate() {
-            for b in &problems[i + 1..] {
-                assert_ne!(
-                    a.posed.planning(),
-                    b.posed.planning(),
-                    "{} {}",
-                    a.name,
-                    b.name
-                );
-            }
-        }
+        crate::reliability::assert_distinct_maps(&problems);
     }
 
     #[test]
