@@ -3,7 +3,7 @@
 
     .venv/bin/python crates/cnrrt-py/benches/bench_overhead.py [--out FILE.md]
 
-Run from anywhere inside the repository (or pass --root). Five parts, each printed as a
+Run from anywhere inside the repository (or pass --root). Seven parts, each printed as a
 markdown table with the parameters it used:
 
 (a) Per-call overhead of Python over Rust: `Map.plan(..., "lta-star")` on a tiny map (the
@@ -23,6 +23,11 @@ markdown table with the parameters it used:
 (e) The same queries planned by a Python loop of `Map.plan` and by one `Map.plan_many`, whose
     loop runs in Rust: the per-query difference is the whole cost of calling from Python, the
     figure issue 18's target is about.
+(f) Convex-Neural RRT*'s overhead with the model and with the LTA* label given as `mask`.
+(g) The machine's floor: trivial calls (`math.sqrt`, NumPy's `np.zeros(3)`, the `Map.width`
+    getter, a tiny `Map.plan`) timed right after 7 ms of pure-Python busy work, 7 ms of sleep,
+    a model-guided plan, or themselves, next to the model-guided plan's own overhead in the
+    same loop: what any call pays after a multi-millisecond stretch, cnrrt's or not.
 
 This is a benchmark, not a test: it asserts nothing about time.
 """
@@ -31,6 +36,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
 import platform
 import statistics
@@ -310,11 +316,100 @@ def after_inference_part(root: Path, rounds: int) -> str:
             table(["call", "overhead (us)"], rows),
             "The same tiny call costs more right after a model-guided plan, and about as much more right "
             "after a NumPy matrix product that runs no cnrrt code, so most of the model calls' overhead is "
-            "not work the binding does for them: it is the state heavy SIMD work leaves the core in "
-            "(caches, predictors, clock), paid by whatever Python runs next (glibc's trim and mmap "
-            "thresholds raised made no difference). Moving the product to a worker thread while the "
+            "not work the binding does for them: it is the state a multi-millisecond stretch leaves the "
+            "core in (part (g): a pure-Python busy loop or a sleep does it too), paid by whatever Python "
+            "runs next (glibc's trim and mmap thresholds raised made no difference). Moving the product to a worker thread while the "
             "caller waits does not spare the caller (last row), so running each plan on a helper "
             "thread inside `Map.plan` would not remove it either; `Map.plan_many` does.",
+        ]
+    )
+
+
+# ---------------------------------------------------------------------------------------------
+# (g) what any Python code pays after a long stretch
+
+
+def floor_part(root: Path, rounds: int, stretch: float = 0.007) -> str:
+    """The cost of a trivial statement (`math.sqrt`, between two clock reads) right after a
+    stretch of `stretch` seconds that runs no cnrrt code, against right after a model-guided
+    plan and right after itself, with the plan's overhead measured in the same loop."""
+    s = next(x for x in json.loads((root / "fixtures" / "maps" / "scenarios.json").read_text()) if x["map"] == "hard/map1.png")
+    m = cnrrt.Map("fixtures/maps/hard/map1.png", s["margin"])
+    model = cnrrt.Model()
+    clock = time.perf_counter
+    sqrt = math.sqrt
+
+    def busy():
+        t = clock()
+        while clock() - t < stretch:
+            pass
+
+    def bracket() -> float:
+        t = clock()
+        sqrt(2.0)
+        return clock() - t
+
+    def zeros() -> float:
+        t = clock()
+        np.zeros(3)
+        return clock() - t
+
+    def width() -> float:
+        t = clock()
+        tiny.width
+        return clock() - t
+
+    def tiny_plan() -> float:
+        t = clock()
+        r = tiny.plan((1, 1), (6, 6), "lta-star")
+        return clock() - t - r.call_time
+
+    tiny = cnrrt.Map(np.zeros((8, 8), dtype=bool), 0.0)
+    stretches = {"warm": lambda: None, "busy": busy, "sleep": lambda: time.sleep(stretch),
+                 "plan": lambda: m.plan(s["start"], s["goal"], "convex-neural-rrt-star", 1, model=model)}  # fmt: skip
+    probes = (("sqrt", bracket), ("zeros", zeros), ("width", width), ("tiny", tiny_plan))
+    rows: Dict[Tuple[str, str], List[float]] = {}
+    overhead: List[float] = []
+    for _ in range(rounds):
+        for name, before in stretches.items():
+            for probe, measure in probes:
+                if name == "warm":
+                    measure()
+                before()
+                rows.setdefault((name, probe), []).append(measure())
+        t = clock()
+        r = m.plan(s["start"], s["goal"], "convex-neural-rrt-star", 1, model=model)
+        overhead.append(clock() - t - r.call_time)
+
+    def q(xs: List[float], f: float) -> str:
+        return us(sorted(xs)[int(f * (len(xs) - 1))])
+
+    labels = {
+        "warm": "right after the same call",
+        "busy": f"right after {stretch * 1e3:g} ms of a pure-Python busy loop (clock reads only)",
+        "sleep": f"right after `time.sleep({stretch:g})`",
+        "plan": "right after a Convex-Neural RRT* plan with the model (hard/map1, practical)",
+    }
+    body = []
+    whats = {"sqrt": "`math.sqrt(2.0)`, wall", "zeros": "`np.zeros(3)`, wall", "width": "`Map.width` (a getter), wall",
+             "tiny": "`Map.plan` lta-star on 8x8, overhead"}  # fmt: skip
+    for probe, what in whats.items():
+        body += [[f"{what}, {labels[k]}", us(median(rows[(k, probe)])), q(rows[(k, probe)], 0.1), q(rows[(k, probe)], 0.9)]
+                 for k in stretches]  # fmt: skip
+    body.append(["Convex-Neural RRT* plan with the model (hard/map1, practical), overhead, in the same loop",
+                 us(median(overhead)), q(overhead, 0.1), q(overhead, 0.9)])  # fmt: skip
+    return "\n\n".join(
+        [
+            f"### (g) The machine's floor after a long stretch ({rounds} rounds; median, p10 and p90)",
+            table(["what", "median (us)", "p10 (us)", "p90 (us)"], body),
+            "Every call costs far more after a stretch of several milliseconds than right after itself, "
+            "even when the stretch is pure Python that touches no new memory and runs no cnrrt code, and "
+            "the more so the more compiled code and data it runs through: `math.sqrt` least, NumPy's "
+            "`np.zeros(3)` and cnrrt's calls more. The cost is the state the machine leaves the code it "
+            "has not run lately in, paid by the first call to run it again, not work that call does: the "
+            "same tiny `Map.plan` costs less right after a model-guided plan, which ran the same binding "
+            "code moments before, than after a busy loop. A model-guided `plan` pays it on both sides of "
+            "its Rust call: before it (the previous call was long too) and after it.",
         ]
     )
 
@@ -330,6 +425,7 @@ def mask_part(root: Path, repeats: int, profiles: Sequence[str]) -> str:
     model = cnrrt.Model()
     clock = time.perf_counter_ns
     by: Dict[Tuple[str, str, str], List[float]] = {}
+    calls: Dict[Tuple[str, str, str], List[float]] = {}
     for s in scenarios:
         m = cnrrt.Map(f"fixtures/maps/{s['map']}", s["margin"])
         start, goal = s["start"], s["goal"]
@@ -338,24 +434,32 @@ def mask_part(root: Path, repeats: int, profiles: Sequence[str]) -> str:
         for source, guidance in (("model", {"model": model}), ("label as mask", {"mask": label})):
             for profile in profiles:
                 plan(start, goal, "convex-neural-rrt-star", 1, profile=profile, **guidance)  # warm-up
-                over = []
+                over, rust = [], []
                 for _ in range(repeats):
                     t0 = clock()
                     r = plan(start, goal, "convex-neural-rrt-star", 1, profile=profile, **guidance)
                     t1 = clock()
                     over.append((t1 - t0) * NS - r.call_time)
+                    rust.append(r.call_time)
                 by.setdefault((s["density"], profile, source), []).append(median(over))
-    rows = [[d, p, src, us(median(v))] for (d, p, src), v in by.items()]
+                calls.setdefault((s["density"], profile, source), []).append(median(rust))
+    rows = [[d, p, src, ms(median(calls[(d, p, src)])), us(median(v))] for (d, p, src), v in by.items()]
     extra = [median(by[(d, p, "model")]) - median(by[(d, p, "label as mask")]) for (d, p, src) in by if src == "model"]
+    short = [median(v) for (d, p, src), v in by.items() if median(calls[(d, p, src)]) < 1e-3]
+    long = [median(v) for (d, p, src), v in by.items() if median(calls[(d, p, src)]) >= 1e-3]
+    spans = "; ".join(
+        f"{name} {us(min(xs))}–{us(max(xs))} us" for name, xs in (("Rust calls under 1 ms", short), ("1 ms or more", long)) if xs
+    )
     return "\n\n".join(
         [
             f"### (f) With and without inference ({len(scenarios)} fixture maps, {repeats} calls each after "
             "one warm-up, seed 1; medians over the maps of each density)",
-            table(["density", "profile", "region", "overhead (us)"], rows),
+            table(["density", "profile", "region", "Rust call (ms)", "overhead (us)"], rows),
             "The same planner and query, the region from the model or the LTA* label passed as `mask` "
             "(converted from its NumPy array inside the timed call, so the mask rows do more binding work). "
             f"With the model the overhead is {us(min(extra))}–{us(max(extra))} us higher per density and "
-            "profile, for the same binding code: the cost follows the inference, as in part (d).",
+            f"profile, for the same binding code. By the length of the Rust call: {spans}. What the overhead "
+            "follows is how long the call ran, model or mask (part (g)).",
         ]
     )
 
@@ -502,6 +606,7 @@ def main() -> int:
     p.add_argument("--after-rounds", type=int, default=300, help="rounds of (d)")
     p.add_argument("--loop-queries", type=int, default=50, help="queries of (e)")
     p.add_argument("--loop-rounds", type=int, default=7, help="rounds of each loop in (e)")
+    p.add_argument("--floor-rounds", type=int, default=200, help="rounds of (g)")
     p.add_argument("--skip", default="", help="parts to skip, e.g. b,c (f uses --repeats and --profiles)")
     args = p.parse_args()
 
@@ -530,6 +635,7 @@ def main() -> int:
         "rounds (d)": args.after_rounds,
         "queries (e)": args.loop_queries,
         "rounds (e)": args.loop_rounds,
+        "rounds (g)": args.floor_rounds,
     }
     parts = [
         "## cnrrt from Python: call overhead, per-query times, GIL release",
@@ -544,6 +650,7 @@ def main() -> int:
         ("d", lambda: after_inference_part(root, args.after_rounds)),
         ("e", lambda: loop_part(root, args.gil_map, args.loop_queries, args.loop_rounds, profiles)[0]),
         ("f", lambda: mask_part(root, args.repeats, profiles)),
+        ("g", lambda: floor_part(root, args.floor_rounds)),
     ):
         if name in skip:
             continue
