@@ -84,6 +84,15 @@ def model_path() -> str:
         return f"none found ({e})"
 
 
+def extension() -> str:
+    """The extension module this run loaded, with its size (a release and a `wheel`-profile
+    build differ by several MB: scripts/python_builds.sh)."""
+    so = getattr(cnrrt, "cnrrt", None)
+    path = Path(getattr(so, "__file__", "") or cnrrt.__file__)
+    size = path.stat().st_size / 1e6 if path.is_file() else float("nan")
+    return f"{path} ({size:.1f} MB)"
+
+
 def us(seconds: float) -> str:
     return f"{seconds * 1e6:.2f}"
 
@@ -330,9 +339,9 @@ def after_inference_part(root: Path, rounds: int) -> str:
 
 
 def floor_part(root: Path, rounds: int, stretch: float = 0.007) -> str:
-    """The cost of a trivial statement (`math.sqrt`, between two clock reads) right after a
-    stretch of `stretch` seconds that runs no cnrrt code, against right after a model-guided
-    plan and right after itself, with the plan's overhead measured in the same loop."""
+    """Trivial calls (`math.sqrt`, `np.zeros(3)`, `Map.width`, a tiny `Map.plan`) timed right
+    after themselves, after `stretch` seconds of a pure-Python busy loop or of sleep (no cnrrt
+    code), and after a model-guided plan, with that plan's overhead measured in the same loop."""
     s = next(x for x in json.loads((root / "fixtures" / "maps" / "scenarios.json").read_text()) if x["map"] == "hard/map1.png")
     m = cnrrt.Map("fixtures/maps/hard/map1.png", s["margin"])
     model = cnrrt.Model()
@@ -370,6 +379,7 @@ def floor_part(root: Path, rounds: int, stretch: float = 0.007) -> str:
     probes = (("sqrt", bracket), ("zeros", zeros), ("width", width), ("tiny", tiny_plan))
     rows: Dict[Tuple[str, str], List[float]] = {}
     overhead: List[float] = []
+    call: List[float] = []
     for _ in range(rounds):
         for name, before in stretches.items():
             for probe, measure in probes:
@@ -380,6 +390,7 @@ def floor_part(root: Path, rounds: int, stretch: float = 0.007) -> str:
         t = clock()
         r = m.plan(s["start"], s["goal"], "convex-neural-rrt-star", 1, model=model)
         overhead.append(clock() - t - r.call_time)
+        call.append(r.call_time)
 
     def q(xs: List[float], f: float) -> str:
         return us(sorted(xs)[int(f * (len(xs) - 1))])
@@ -398,18 +409,23 @@ def floor_part(root: Path, rounds: int, stretch: float = 0.007) -> str:
                  for k in stretches]  # fmt: skip
     body.append(["Convex-Neural RRT* plan with the model (hard/map1, practical), overhead, in the same loop",
                  us(median(overhead)), q(overhead, 0.1), q(overhead, 0.9)])  # fmt: skip
+    body.append(["that plan's Rust call (`call_time`)", us(median(call)), q(call, 0.1), q(call, 0.9)])
+    def at(stretch_name: str, probe: str) -> str:
+        return us(median(rows[(stretch_name, probe)]))
+
     return "\n\n".join(
         [
             f"### (g) The machine's floor after a long stretch ({rounds} rounds; median, p10 and p90)",
             table(["what", "median (us)", "p10 (us)", "p90 (us)"], body),
-            "Every call costs far more after a stretch of several milliseconds than right after itself, "
-            "even when the stretch is pure Python that touches no new memory and runs no cnrrt code, and "
-            "the more so the more compiled code and data it runs through: `math.sqrt` least, NumPy's "
-            "`np.zeros(3)` and cnrrt's calls more. The cost is the state the machine leaves the code it "
-            "has not run lately in, paid by the first call to run it again, not work that call does: the "
-            "same tiny `Map.plan` costs less right after a model-guided plan, which ran the same binding "
-            "code moments before, than after a busy loop. A model-guided `plan` pays it on both sides of "
-            "its Rust call: before it (the previous call was long too) and after it.",
+            f"Right after themselves these calls take {at('warm', 'sqrt')}, {at('warm', 'zeros')}, "
+            f"{at('warm', 'width')} and {at('warm', 'tiny')} us; after {stretch * 1e3:g} ms of a pure-Python "
+            f"busy loop, which touches no new memory and runs no cnrrt code, {at('busy', 'sqrt')}, "
+            f"{at('busy', 'zeros')}, {at('busy', 'width')} and {at('busy', 'tiny')} us. What a call pays "
+            "there is running code and data that have not run lately, more the more compiled code it goes "
+            "through, not work it does; the tiny `Map.plan` pays "
+            f"{at('plan', 'tiny')} us right after a model-guided plan, which ran the same binding code "
+            "moments before. A model-guided `plan` pays it on both sides of its Rust call: before it (the "
+            "previous call was long too) and after it.",
         ]
     )
 
@@ -618,6 +634,7 @@ def main() -> int:
     profiles = [x for x in args.profiles.split(",") if x]
     params = {
         "cnrrt": cnrrt.__version__,
+        "extension": extension(),
         "python": platform.python_version(),
         "numpy": np.__version__,
         "machine": f"{platform.machine()}, {os.cpu_count()} logical CPUs, {platform.platform()}",

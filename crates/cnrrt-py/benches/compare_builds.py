@@ -1,0 +1,96 @@
+#!/usr/bin/env python3
+"""Part (g) of the overhead benchmark run with two builds of the extension in turn, as
+scripts/python_builds.sh leaves it: one table of the rounds' medians per build, and how often
+the second build's figure is lower in the same round.
+
+    python crates/cnrrt-py/benches/compare_builds.py DIR ROUNDS [BUILD ...]
+
+DIR holds `<build>-<round>.md`, each the markdown `bench_overhead.py --skip a,b,c,d,e,f`
+wrote with that build loaded (the first build is the reference; default: release wheel).
+This is a benchmark's summary, not a test: it asserts nothing about time.
+"""
+
+from __future__ import annotations
+
+import statistics
+import sys
+from pathlib import Path
+from typing import Dict, List
+
+ROWS = {
+    "`Map.plan` lta-star on 8x8, overhead, right after 7 ms of a pure-Python busy loop (clock reads only)":
+        "tiny `Map.plan` overhead after a 7 ms busy loop",
+    "`Map.width` (a getter), wall, right after 7 ms of a pure-Python busy loop (clock reads only)":
+        "`Map.width` after a 7 ms busy loop",
+    "`Map.plan` lta-star on 8x8, overhead, right after the same call": "tiny `Map.plan` overhead after itself",
+    "Convex-Neural RRT* plan with the model (hard/map1, practical), overhead, in the same loop":
+        "model-guided `Map.plan` overhead (hard/map1, practical)",
+    "that plan's Rust call (`call_time`)": "that plan's Rust call",
+}  # fmt: skip
+
+
+def part_g(path: Path) -> Dict[str, float]:
+    """The medians of part (g)'s rows in one file, and the extension line of its parameters."""
+    out: Dict[str, float] = {}
+    for line in path.read_text().splitlines():
+        cells = [c.strip() for c in line.strip().strip("|").split("|")]
+        if len(cells) >= 2 and cells[0] in ROWS:
+            out[cells[0]] = float(cells[1])
+    missing = [r for r in ROWS if r not in out]
+    if missing:
+        sys.exit(f"error: {path} lacks part (g)'s rows {missing}; run bench_overhead.py without skipping g")
+    return out
+
+
+def extension(path: Path) -> str:
+    for line in path.read_text().splitlines():
+        if line.startswith("| extension |"):
+            return line.split("|")[2].strip()
+    return "unknown"
+
+
+def main() -> int:
+    if len(sys.argv) < 3:
+        sys.exit(__doc__.split("\n\n")[1])
+    folder, rounds = Path(sys.argv[1]), int(sys.argv[2])
+    builds = sys.argv[3:] or ["release", "wheel"]
+    runs: Dict[str, List[Dict[str, float]]] = {
+        b: [part_g(folder / f"{b}-{r}.md") for r in range(1, rounds + 1)] for b in builds
+    }
+    ref = builds[0]
+    lines = [
+        "## The Python call's overhead by build of the extension",
+        "",
+        f"Command: `scripts/python_builds.sh {rounds}` (builds both wheels, then runs part (g) of "
+        "`crates/cnrrt-py/benches/bench_overhead.py` with each in turn, "
+        f"{rounds} rounds; this table: `crates/cnrrt-py/benches/compare_builds.py`).",
+        "",
+        "| build | extension (first round) |",
+        "|---|---|",
+    ]
+    lines += [f"| {b} | {extension(folder / f'{b}-1.md')} |" for b in builds]
+    header = ["what"] + [f"{b}: median of rounds (us)" for b in builds]
+    header += [f"{b} lower than {ref} (rounds)" for b in builds[1:]]
+    header += [f"{b} minus {ref}, median of rounds (us)" for b in builds[1:]]
+    lines += ["", "| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    for row, label in ROWS.items():
+        cells = [label] + [f"{statistics.median(run[row] for run in runs[b]):.2f}" for b in builds]
+        for b in builds[1:]:
+            lower = sum(o[row] < r[row] for o, r in zip(runs[b], runs[ref]))
+            cells.append(f"{lower} of {rounds}")
+        for b in builds[1:]:
+            cells.append(f"{statistics.median(o[row] - r[row] for o, r in zip(runs[b], runs[ref])):+.2f}")
+        lines.append("| " + " | ".join(cells) + " |")
+    lines += [
+        "",
+        "Each round runs the two builds one after the other, one process each, the reference first in "
+        "odd rounds and second in even ones, so the two figures of a round share the machine's state "
+        "of that minute and an order effect cancels; the medians within a round are over part (g)'s "
+        "100 repetitions.",
+    ]
+    print("\n".join(lines))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
