@@ -338,7 +338,31 @@ def after_inference_part(root: Path, rounds: int) -> str:
 # (g) what any Python code pays after a long stretch
 
 
-def floor_part(root: Path, rounds: int, stretch: float = 0.007) -> str:
+# Part (g)'s row names, which scripts/python_builds.sh's summary (compare_builds.py) reads back.
+FLOOR_PROBES = {
+    "sqrt": "`math.sqrt(2.0)`, wall",
+    "zeros": "`np.zeros(3)`, wall",
+    "width": "`Map.width` (a getter), wall",
+    "tiny": "`Map.plan` lta-star on 8x8, overhead",
+}
+FLOOR_MODEL_OVERHEAD = "Convex-Neural RRT* plan with the model (hard/map1, practical), overhead, in the same loop"
+FLOOR_MODEL_CALL = "that plan's Rust call (`call_time`)"
+FLOOR_STRETCH = 0.007
+
+
+def floor_row(probe: str, before: str, stretch: float = FLOOR_STRETCH) -> str:
+    """The name of part (g)'s row for `probe` (a key of FLOOR_PROBES) timed right after
+    `before`: "warm" (itself), "busy", "sleep" or "plan"."""
+    after = {
+        "warm": "right after the same call",
+        "busy": f"right after {stretch * 1e3:g} ms of a pure-Python busy loop (clock reads only)",
+        "sleep": f"right after `time.sleep({stretch:g})`",
+        "plan": "right after a Convex-Neural RRT* plan with the model (hard/map1, practical)",
+    }[before]
+    return f"{FLOOR_PROBES[probe]}, {after}"
+
+
+def floor_part(root: Path, rounds: int, stretch: float = FLOOR_STRETCH) -> str:
     """Trivial calls (`math.sqrt`, `np.zeros(3)`, `Map.width`, a tiny `Map.plan`) timed right
     after themselves, after `stretch` seconds of a pure-Python busy loop or of sleep (no cnrrt
     code), and after a model-guided plan, with that plan's overhead measured in the same loop."""
@@ -395,21 +419,12 @@ def floor_part(root: Path, rounds: int, stretch: float = 0.007) -> str:
     def q(xs: List[float], f: float) -> str:
         return us(sorted(xs)[int(f * (len(xs) - 1))])
 
-    labels = {
-        "warm": "right after the same call",
-        "busy": f"right after {stretch * 1e3:g} ms of a pure-Python busy loop (clock reads only)",
-        "sleep": f"right after `time.sleep({stretch:g})`",
-        "plan": "right after a Convex-Neural RRT* plan with the model (hard/map1, practical)",
-    }
     body = []
-    whats = {"sqrt": "`math.sqrt(2.0)`, wall", "zeros": "`np.zeros(3)`, wall", "width": "`Map.width` (a getter), wall",
-             "tiny": "`Map.plan` lta-star on 8x8, overhead"}  # fmt: skip
-    for probe, what in whats.items():
-        body += [[f"{what}, {labels[k]}", us(median(rows[(k, probe)])), q(rows[(k, probe)], 0.1), q(rows[(k, probe)], 0.9)]
-                 for k in stretches]  # fmt: skip
-    body.append(["Convex-Neural RRT* plan with the model (hard/map1, practical), overhead, in the same loop",
-                 us(median(overhead)), q(overhead, 0.1), q(overhead, 0.9)])  # fmt: skip
-    body.append(["that plan's Rust call (`call_time`)", us(median(call)), q(call, 0.1), q(call, 0.9)])
+    for probe in FLOOR_PROBES:
+        body += [[floor_row(probe, k, stretch), us(median(rows[(k, probe)])), q(rows[(k, probe)], 0.1),
+                  q(rows[(k, probe)], 0.9)] for k in stretches]  # fmt: skip
+    body.append([FLOOR_MODEL_OVERHEAD, us(median(overhead)), q(overhead, 0.1), q(overhead, 0.9)])
+    body.append([FLOOR_MODEL_CALL, us(median(call)), q(call, 0.1), q(call, 0.9)])
     def at(stretch_name: str, probe: str) -> str:
         return us(median(rows[(stretch_name, probe)]))
 

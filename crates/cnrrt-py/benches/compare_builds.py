@@ -17,20 +17,21 @@ import sys
 from pathlib import Path
 from typing import Dict, List
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from bench_overhead import FLOOR_MODEL_CALL, FLOOR_MODEL_OVERHEAD, FLOOR_STRETCH, floor_row  # noqa: E402
+
+# The rows compared, as part (g) names them, and how this summary names them.
 ROWS = {
-    "`Map.plan` lta-star on 8x8, overhead, right after 7 ms of a pure-Python busy loop (clock reads only)":
-        "tiny `Map.plan` overhead after a 7 ms busy loop",
-    "`Map.width` (a getter), wall, right after 7 ms of a pure-Python busy loop (clock reads only)":
-        "`Map.width` after a 7 ms busy loop",
-    "`Map.plan` lta-star on 8x8, overhead, right after the same call": "tiny `Map.plan` overhead after itself",
-    "Convex-Neural RRT* plan with the model (hard/map1, practical), overhead, in the same loop":
-        "model-guided `Map.plan` overhead (hard/map1, practical)",
-    "that plan's Rust call (`call_time`)": "that plan's Rust call",
-}  # fmt: skip
+    floor_row("tiny", "busy"): f"tiny `Map.plan` overhead after a {FLOOR_STRETCH * 1e3:g} ms busy loop",
+    floor_row("width", "busy"): f"`Map.width` after a {FLOOR_STRETCH * 1e3:g} ms busy loop",
+    floor_row("tiny", "warm"): "tiny `Map.plan` overhead after itself",
+    FLOOR_MODEL_OVERHEAD: "model-guided `Map.plan` overhead (hard/map1, practical)",
+    FLOOR_MODEL_CALL: "that plan's Rust call",
+}
 
 
 def part_g(path: Path) -> Dict[str, float]:
-    """The medians of part (g)'s rows in one file, and the extension line of its parameters."""
+    """The medians of part (g)'s rows in one file, by row name."""
     out: Dict[str, float] = {}
     for line in path.read_text().splitlines():
         cells = [c.strip() for c in line.strip().strip("|").split("|")]
@@ -43,6 +44,7 @@ def part_g(path: Path) -> Dict[str, float]:
 
 
 def extension(path: Path) -> str:
+    """The extension line of the file's parameters: which build the run loaded."""
     for line in path.read_text().splitlines():
         if line.startswith("| extension |"):
             return line.split("|")[2].strip()
