@@ -3,13 +3,18 @@
 # builds it (the release profile, which reuses the workspace's build) against the `wheel`
 # profile (whole-program LTO in one code unit; root Cargo.toml). Builds both wheels into
 # target/python-builds/, then runs part (g) of the overhead benchmark with each in turn,
-# ROUNDS times (default 8), in alternating order,, and writes docs/results/python-builds.md. About 20 minutes from
-# a built workspace on 2 cores (the `wheel` build is most of it); run nothing else meanwhile.
+# ROUNDS times (default 8), which build goes first alternating, and writes
+# docs/results/python-builds.md. About 20 minutes from a built workspace on 2 cores (the
+# `wheel` build is most of it); run nothing else meanwhile.
 #   scripts/python_builds.sh [ROUNDS]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 PY=${PY:-.venv/bin/python}
 ROUNDS=${1:-8}
+if ! [[ "$ROUNDS" =~ ^[1-9][0-9]*$ ]]; then
+    echo "error: ROUNDS must be a whole number, 1 or more (got '$ROUNDS')" >&2
+    exit 2
+fi
 OUT=target/python-builds
 export CARGO_TARGET_DIR="${CARGO_TARGET_DIR:-$PWD/target}"
 for build in release wheel; do
@@ -26,5 +31,7 @@ for round in $(seq 1 "$ROUNDS"); do
             --skip a,b,c,d,e,f --floor-rounds 100 --out "$OUT/$build-$round.md" > /dev/null
     done
 done
-"$PY" crates/cnrrt-py/benches/compare_builds.py "$OUT" "$ROUNDS" release wheel > docs/results/python-builds.md
+# Written aside first, so a failed summary leaves the committed table as it was.
+"$PY" crates/cnrrt-py/benches/compare_builds.py "$OUT" "$ROUNDS" release wheel > "$OUT/python-builds.md"
+mv "$OUT/python-builds.md" docs/results/python-builds.md
 cat docs/results/python-builds.md

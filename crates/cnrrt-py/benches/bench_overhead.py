@@ -274,7 +274,7 @@ def fixtures_part(root: Path, repeats: int, profiles: Sequence[str], cli: Option
 
 def after_inference_part(root: Path, rounds: int) -> str:
     """The overhead of a tiny LTA* call right after a model-guided plan, against right after
-    another tiny call: the same binding code, run after 5 ms of convolution or not."""
+    another tiny call: the same binding code, run after several milliseconds of convolution or not."""
     s = next(x for x in json.loads((root / "fixtures" / "maps" / "scenarios.json").read_text()) if x["map"] == "hard/map1.png")
     m = cnrrt.Map("fixtures/maps/hard/map1.png", s["margin"])
     tiny = cnrrt.Map(np.zeros((8, 8), dtype=bool), 0.0)
@@ -425,6 +425,7 @@ def floor_part(root: Path, rounds: int, stretch: float = FLOOR_STRETCH) -> str:
                   q(rows[(k, probe)], 0.9)] for k in stretches]  # fmt: skip
     body.append([FLOOR_MODEL_OVERHEAD, us(median(overhead)), q(overhead, 0.1), q(overhead, 0.9)])
     body.append([FLOOR_MODEL_CALL, us(median(call)), q(call, 0.1), q(call, 0.9)])
+
     def at(stretch_name: str, probe: str) -> str:
         return us(median(rows[(stretch_name, probe)]))
 
@@ -435,12 +436,10 @@ def floor_part(root: Path, rounds: int, stretch: float = FLOOR_STRETCH) -> str:
             f"Right after themselves these calls take {at('warm', 'sqrt')}, {at('warm', 'zeros')}, "
             f"{at('warm', 'width')} and {at('warm', 'tiny')} us; after {stretch * 1e3:g} ms of a pure-Python "
             f"busy loop, which touches no new memory and runs no cnrrt code, {at('busy', 'sqrt')}, "
-            f"{at('busy', 'zeros')}, {at('busy', 'width')} and {at('busy', 'tiny')} us. What a call pays "
-            "there is running code and data that have not run lately, more the more compiled code it goes "
-            "through, not work it does; the tiny `Map.plan` pays "
-            f"{at('plan', 'tiny')} us right after a model-guided plan, which ran the same binding code "
-            "moments before. A model-guided `plan` pays it on both sides of its Rust call: before it (the "
-            "previous call was long too) and after it.",
+            f"{at('busy', 'zeros')}, {at('busy', 'width')} and {at('busy', 'tiny')} us, and after a "
+            f"model-guided plan {at('plan', 'sqrt')}, {at('plan', 'zeros')}, {at('plan', 'width')} and "
+            f"{at('plan', 'tiny')} us. The model-guided plan, timed right after the tiny `Map.plan` probe, "
+            f"pays {us(median(overhead))} us over its Rust call of {ms(median(call))} ms.",
         ]
     )
 
@@ -479,7 +478,15 @@ def mask_part(root: Path, repeats: int, profiles: Sequence[str]) -> str:
     short = [median(v) for (d, p, src), v in by.items() if median(calls[(d, p, src)]) < 1e-3]
     long = [median(v) for (d, p, src), v in by.items() if median(calls[(d, p, src)]) >= 1e-3]
     spans = "; ".join(
-        f"{name} {us(min(xs))}–{us(max(xs))} us" for name, xs in (("Rust calls under 1 ms", short), ("1 ms or more", long)) if xs
+        f"{name} from {us(min(xs))} to {us(max(xs))} us"
+        for name, xs in (("Rust calls under 1 ms", short), ("1 ms or more", long))
+        if xs
+    )
+    split = (
+        "every call of 1 ms or more pays more than every shorter one, model or mask (part (g): the time "
+        "since the binding's code last ran)"
+        if short and long and max(short) < min(long)
+        else "the two groups overlap"
     )
     return "\n\n".join(
         [
@@ -488,9 +495,8 @@ def mask_part(root: Path, repeats: int, profiles: Sequence[str]) -> str:
             table(["density", "profile", "region", "Rust call (ms)", "overhead (us)"], rows),
             "The same planner and query, the region from the model or the LTA* label passed as `mask` "
             "(converted from its NumPy array inside the timed call, so the mask rows do more binding work). "
-            f"With the model the overhead is {us(min(extra))}–{us(max(extra))} us higher per density and "
-            f"profile, for the same binding code. By the length of the Rust call: {spans}. What the overhead "
-            "follows is how long the call ran, model or mask (part (g)).",
+            f"The model's overhead minus the mask's, per density and profile: from {us(min(extra))} to "
+            f"{us(max(extra))} us. By the length of the Rust call: {spans}; {split}.",
         ]
     )
 
@@ -521,7 +527,7 @@ def loop_part(root: Path, map_name: str, n: int, rounds: int, profiles: Sequence
     model = cnrrt.Model()
     queries = random_queries(m, n, 2025)
     seed = 1
-    rows, figures = [], {}
+    rows, figures, totals = [], {}, []
     cases = [("lta-star", "practical")] + [(p, pr) for p in ("convex-neural-rrt-star", "neural-rrt-star") for pr in profiles]
     for planner, profile in cases:
         kw = dict(profile=profile, model=model)
@@ -545,6 +551,7 @@ def loop_part(root: Path, map_name: str, n: int, rounds: int, profiles: Sequence
         many_outside = median([w - r for w, r in zip(many_wall, many_rust)])
         label = planner if planner == "lta-star" else f"{planner} ({profile})"
         figures[label] = many_outside
+        totals.append(median(py_wall) - median(many_wall))
         rows.append([label, ms(median(py_wall)), us(loop_outside), ms(median(many_wall)), us(many_outside),
                      us(median(py_wall) - median(many_wall))])  # fmt: skip
     text = "\n\n".join(
@@ -560,8 +567,9 @@ def loop_part(root: Path, map_name: str, n: int, rounds: int, profiles: Sequence
             "one call's argument parsing and the results it builds, spread over the queries; in the Python "
             "loop, each call's parsing, GIL hand-over, result, and the loop's own bytecode, run in whatever "
             "state the previous query left the core. The last column compares the two loops' totals; it "
-            "is not paired and carries the planners' run-to-run variation (tens of microseconds on queries "
-            "of several milliseconds), so it bounds the difference rather than measuring it. Issue 18's "
+            "is not paired and carries the planners' run-to-run variation (here from "
+            f"{us(min(totals))} to {us(max(totals))} us), so it bounds the difference rather than measuring "
+            "it. Issue 18's "
             f"target: <= 20 us per call; plan_many's largest here: {us(max(figures.values()))} us per query.",
         ]
     )

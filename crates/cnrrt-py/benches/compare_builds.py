@@ -43,17 +43,17 @@ def part_g(path: Path) -> Dict[str, float]:
     return out
 
 
-def extension(path: Path) -> str:
-    """The extension line of the file's parameters: which build the run loaded."""
+def parameter(path: Path, name: str) -> str:
+    """A line of the file's parameter table (`extension`: which build the run loaded)."""
     for line in path.read_text().splitlines():
-        if line.startswith("| extension |"):
+        if line.startswith(f"| {name} |"):
             return line.split("|")[2].strip()
     return "unknown"
 
 
 def main() -> int:
-    if len(sys.argv) < 3:
-        sys.exit(__doc__.split("\n\n")[1])
+    if len(sys.argv) < 3 or not sys.argv[2].isdigit() or int(sys.argv[2]) < 1:
+        sys.exit("usage: " + __doc__.split("\n\n")[1].strip() + " (ROUNDS a whole number, 1 or more)")
     folder, rounds = Path(sys.argv[1]), int(sys.argv[2])
     builds = sys.argv[3:] or ["release", "wheel"]
     runs: Dict[str, List[Dict[str, float]]] = {
@@ -70,7 +70,7 @@ def main() -> int:
         "| build | extension (first round) |",
         "|---|---|",
     ]
-    lines += [f"| {b} | {extension(folder / f'{b}-1.md')} |" for b in builds]
+    lines += [f"| {b} | {parameter(folder / f'{b}-1.md', 'extension')} |" for b in builds]
     header = ["what"] + [f"{b}: median of rounds (us)" for b in builds]
     header += [f"{b} lower than {ref} (rounds)" for b in builds[1:]]
     header += [f"{b} minus {ref}, median of rounds (us)" for b in builds[1:]]
@@ -85,10 +85,10 @@ def main() -> int:
         lines.append("| " + " | ".join(cells) + " |")
     lines += [
         "",
-        "Each round runs the two builds one after the other, one process each, the reference first in "
-        "odd rounds and second in even ones, so the two figures of a round share the machine's state "
-        "of that minute and an order effect cancels; the medians within a round are over part (g)'s "
-        "100 repetitions.",
+        "Each round runs the builds one after the other, one process each, so the figures of a round "
+        "share the machine's state of that minute (scripts/python_builds.sh alternates which build goes "
+        "first, so that an order effect cancels); the medians within a round are over part (g)'s "
+        f"{parameter(folder / f'{ref}-1.md', 'rounds (g)')} repetitions.",
     ]
     print("\n".join(lines))
     return 0

@@ -1,5 +1,6 @@
-"""The overhead benchmark's part (g) and the summary of scripts/python_builds.sh, which reads
-part (g)'s tables back, agree on the rows: a one-round smoke run (no time is asserted)."""
+"""The summary of scripts/python_builds.sh (compare_builds.py) reads part (g)'s tables back
+and reports each build's figure, which is lower and by how much, as the tables say: a
+one-round smoke run of part (g) with the shipped model (no time is asserted)."""
 import io
 import math
 import sys
@@ -7,7 +8,8 @@ from contextlib import redirect_stdout
 
 from _support import ROOT
 
-sys.path.insert(0, str(ROOT / "crates" / "cnrrt-py" / "benches"))
+if ROOT is not None:
+    sys.path.insert(0, str(ROOT / "crates" / "cnrrt-py" / "benches"))
 import bench_overhead  # noqa: E402
 import compare_builds  # noqa: E402
 
@@ -18,7 +20,7 @@ def _run(tmp_path, name: str) -> dict:
     return compare_builds.part_g(tmp_path / f"{name}-1.md")
 
 
-def test_the_build_summary_reads_back_every_row_of_part_g(tmp_path, monkeypatch):
+def test_the_build_summary_reads_back_every_row_of_part_g(tmp_path, monkeypatch, shipped_model):
     monkeypatch.chdir(ROOT)  # part (g) opens the fixtures and finds the model from the root
     a, b = _run(tmp_path, "release"), _run(tmp_path, "wheel")
     assert set(a) == set(compare_builds.ROWS) == set(b)
