@@ -272,11 +272,16 @@ def fixtures_part(root: Path, repeats: int, profiles: Sequence[str], cli: Option
 # (d) what follows an inference
 
 
+def hard_map1(root: Path) -> Tuple[dict, "cnrrt.Map"]:
+    """The fixture scenario of hard/map1.png and its map, prepared (parts (d) and (g))."""
+    s = next(x for x in json.loads((root / "fixtures" / "maps" / "scenarios.json").read_text()) if x["map"] == "hard/map1.png")
+    return s, cnrrt.Map("fixtures/maps/hard/map1.png", s["margin"])
+
+
 def after_inference_part(root: Path, rounds: int) -> str:
     """The overhead of a tiny LTA* call right after a model-guided plan, against right after
     another tiny call: the same binding code, run after several milliseconds of convolution or not."""
-    s = next(x for x in json.loads((root / "fixtures" / "maps" / "scenarios.json").read_text()) if x["map"] == "hard/map1.png")
-    m = cnrrt.Map("fixtures/maps/hard/map1.png", s["margin"])
+    s, m = hard_map1(root)
     tiny = cnrrt.Map(np.zeros((8, 8), dtype=bool), 0.0)
     model = cnrrt.Model()
     clock = time.perf_counter
@@ -327,8 +332,9 @@ def after_inference_part(root: Path, rounds: int) -> str:
             "after a NumPy matrix product that runs no cnrrt code, so most of the model calls' overhead is "
             "not work the binding does for them: it is the state a multi-millisecond stretch leaves the "
             "core in (part (g): a pure-Python busy loop or a sleep does it too), paid by whatever Python "
-            "runs next (glibc's trim and mmap thresholds raised made no difference). Moving the product to a worker thread while the "
-            "caller waits does not spare the caller (last row), so running each plan on a helper "
+            "runs next (glibc's trim and mmap thresholds raised made no difference). Moving the product "
+            "to a worker thread while the caller waits does not spare the caller (last row), so running "
+            "each plan on a helper "
             "thread inside `Map.plan` would not remove it either; `Map.plan_many` does.",
         ]
     )
@@ -366,8 +372,7 @@ def floor_part(root: Path, rounds: int, stretch: float = FLOOR_STRETCH) -> str:
     """Trivial calls (`math.sqrt`, `np.zeros(3)`, `Map.width`, a tiny `Map.plan`) timed right
     after themselves, after `stretch` seconds of a pure-Python busy loop or of sleep (no cnrrt
     code), and after a model-guided plan, with that plan's overhead measured in the same loop."""
-    s = next(x for x in json.loads((root / "fixtures" / "maps" / "scenarios.json").read_text()) if x["map"] == "hard/map1.png")
-    m = cnrrt.Map("fixtures/maps/hard/map1.png", s["margin"])
+    s, m = hard_map1(root)
     model = cnrrt.Model()
     clock = time.perf_counter
     sqrt = math.sqrt
@@ -377,6 +382,7 @@ def floor_part(root: Path, rounds: int, stretch: float = FLOOR_STRETCH) -> str:
         while clock() - t < stretch:
             pass
 
+    # Each probe is written out in its timed lines (no lambda), as part (f)'s call is.
     def bracket() -> float:
         t = clock()
         sqrt(2.0)
@@ -473,10 +479,11 @@ def mask_part(root: Path, repeats: int, profiles: Sequence[str]) -> str:
                     rust.append(r.call_time)
                 by.setdefault((s["density"], profile, source), []).append(median(over))
                 calls.setdefault((s["density"], profile, source), []).append(median(rust))
-    rows = [[d, p, src, ms(median(calls[(d, p, src)])), us(median(v))] for (d, p, src), v in by.items()]
+    call_of = {key: median(v) for key, v in calls.items()}
+    rows = [[d, p, src, ms(call_of[(d, p, src)]), us(median(v))] for (d, p, src), v in by.items()]
     extra = [median(by[(d, p, "model")]) - median(by[(d, p, "label as mask")]) for (d, p, src) in by if src == "model"]
-    short = [median(v) for (d, p, src), v in by.items() if median(calls[(d, p, src)]) < 1e-3]
-    long = [median(v) for (d, p, src), v in by.items() if median(calls[(d, p, src)]) >= 1e-3]
+    short = [median(v) for key, v in by.items() if call_of[key] < 1e-3]
+    long = [median(v) for key, v in by.items() if call_of[key] >= 1e-3]
     spans = "; ".join(
         f"{name} from {us(min(xs))} to {us(max(xs))} us"
         for name, xs in (("Rust calls under 1 ms", short), ("1 ms or more", long))
@@ -553,7 +560,7 @@ def loop_part(root: Path, map_name: str, n: int, rounds: int, profiles: Sequence
         figures[label] = many_outside
         totals.append(median(py_wall) - median(many_wall))
         rows.append([label, ms(median(py_wall)), us(loop_outside), ms(median(many_wall)), us(many_outside),
-                     us(median(py_wall) - median(many_wall))])  # fmt: skip
+                     us(totals[-1])])  # fmt: skip
     text = "\n\n".join(
         [
             f"### (e) A Python loop against the same loop in Rust ({n} seeded queries on {map_name}, margin "
