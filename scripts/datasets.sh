@@ -1,7 +1,8 @@
 # The two guidance datasets of docs/dataset.md, written once for the scripts that source this
 # file (after `cargo build --release -p cnrrt-cli`). Each writes its folder unless the
-# folder's index.json already records exactly these city files and it has walks.npy (a
-# folder from before index.json named its cities, or before walks.npy, is written again).
+# folder's index.json already records exactly these city files and it has walks.npy and
+# octile_walks.npy (a folder from before index.json named its cities, or before those files,
+# is written again).
 #   source scripts/datasets.sh; dataset_three_scales target/dataset
 cities_three_scales=fixtures/movingai/Berlin_0_256.map,fixtures/movingai/Berlin_0_512.map,fixtures/movingai/Berlin_0_1024.map
 
@@ -10,9 +11,9 @@ write_dataset() { # folder, city files (comma-separated)
     want=$(tr ',' '\n' <<<"$2" | xargs -n1 basename | paste -sd, -)
     names=$(python3 -c 'import json,sys; print(",".join(json.load(open(sys.argv[1])).get("cities") or []))' \
         "$1/index.json" 2>/dev/null || true)
-    # A folder written before walks.npy existed is written again (the walk-channel models
-    # read it).
-    [ -f "$1/walks.npy" ] || names=
+    # A folder written before walks.npy or octile_walks.npy existed is written again (the
+    # walk-channel models read them).
+    [ -f "$1/walks.npy" ] && [ -f "$1/octile_walks.npy" ] || names=
     [ "$names" = "$want" ] || target/release/cnrrt dataset --out "$1" --maps 2500 --pairs 10 \
         --families thin-walls,maze,curved,rooms,city-crop --cities "$2"
 }

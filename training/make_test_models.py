@@ -69,6 +69,9 @@ def main():
     # A four-channel model (the walk encoding) that returns the walk channel as its waypoint
     # region and the free channel as its path region.
     selector_model("walk_selector", 4, [3, 0])
+    # A five-channel model (the octile walk encoding) that returns the octile walk channel as
+    # its waypoint region and the 4-connected walk channel as its path region.
+    selector_model("octile_selector", 5, [4, 3])
     print(f"wrote {sorted(p.name for p in OUT.glob('*.onnx'))}")
 
 

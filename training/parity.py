@@ -34,7 +34,8 @@ def write_parity(model: Path, data: Dataset, out: Path, reference=None):
         assert diff <= 1e-4, f"onnxruntime differs from PyTorch by {diff}"
     m, sx, sy, gx, gy = (int(v) for v in data.samples[i])
     entry = data.index["map_list"][m]
-    # uint8: channels 0-2 are 0 or 1; a walk channel (3) is stored as its byte.
+    # uint8: channels 0-2 are 0 or 1; the walk channels (3, and 4 the octile one) are stored
+    # as their bytes.
     as_bytes = lambda a: np.concatenate([a[:3], np.rint(a[3:] * 255)]).astype(np.uint8)
     np.save(out / "input.npy", as_bytes(x[0]))
     np.save(out / "output.npy", got[0])

@@ -202,6 +202,8 @@ def main():
     ap.add_argument("--resume", type=Path, default=None, help="checkpoint.pt to continue from")
     ap.add_argument("--walk-channel", action="store_true",
                     help="a fourth input channel, the walk channel of walks.npy (a 3-channel checkpoint is widened, its new weights at zero)")
+    ap.add_argument("--octile-walk", action="store_true",
+                    help="and a fifth, the octile walk channel of octile_walks.npy (implies --walk-channel; a narrower checkpoint is widened, its new weights at zero)")
     ap.add_argument("--refine", type=int, default=0,
                     help="a full-resolution refinement of this many channels after the head (added to a checkpoint without one at zero output)")
     ap.add_argument("--max-minutes", type=float, default=0, help="stop after the epoch that ends past this (0: no limit)")
@@ -223,8 +225,9 @@ def main():
     resumed = None
     if args.resume:
         resumed = torch.load(args.resume, weights_only=False)
-    # The checkpoint's channels, widened to 4 when asked (an older checkpoint has 3).
-    in_channels = max(resumed.get("in_channels", 3) if resumed else 3, 4 if args.walk_channel else 3)
+    # The checkpoint's channels, widened to 4 or 5 when asked (an older checkpoint has 3).
+    asked = 5 if args.octile_walk else 4 if args.walk_channel else 3
+    in_channels = max(resumed.get("in_channels", 3) if resumed else 3, asked)
     data = Dataset(args.data, channels=in_channels)
     train_idx, val_idx, test_idx = (data.indices(s) for s in ("train", "val", "test"))
     if args.limit:
@@ -370,7 +373,8 @@ def main():
         "parameters": params,
         "outputs": {"0": "waypoint regions (Convex-Neural RRT*)", "1": "path regions (Neural RRT*, Neural Informed RRT*)"},
         "input": f"1x{in_channels}xHxW float32 (trained at 224x224): free, occupied, start/goal discs of radius 3"
-        + (", the walk channel (walks.npy / 255)" if in_channels == 4 else ""),
+        + (", the walk channel (walks.npy / 255)" if in_channels >= 4 else "")
+        + (", the octile walk channel (octile_walks.npy / 255)" if in_channels == 5 else ""),
         "in_channels": in_channels,
         "refine": refine,
         "dataset": {

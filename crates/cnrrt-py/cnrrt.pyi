@@ -179,12 +179,16 @@ class Map:
         """LTA*'s labels for the query ``start`` -> ``goal``, as ``cnrrt dataset`` writes
         them: a ``Labels`` with the optimal path, its waypoints and the waypoint and path
         masks. Raises ``PlanError`` for a bad query."""
-    def encode(self, start: _XY, goal: _XY, walk: bool = False) -> npt.NDArray[np.float32]:
+    def encode(
+        self, start: _XY, goal: _XY, walk: bool = False, *, octile: bool = False
+    ) -> npt.NDArray[np.float32]:
         """The network input for the query, as the dataset and the predictor encode it:
         ``(3, H, W)`` float32 -- 1 where the planning grid is free, 1 where it is occupied, 1
         within 3 cells of the start or the goal. With ``walk=True``, ``(4, H, W)``: channel 3
         is the walk channel (docs/dataset.md), what a four-channel model reads and
-        ``walks.npy`` stores as bytes. Raises ``PlanError`` for a bad query."""
+        ``walks.npy`` stores as bytes. With ``octile=True``, ``(5, H, W)``: those four and
+        channel 4, the octile walk channel (``octile_walks.npy``), what a five-channel model
+        reads. Raises ``PlanError`` for a bad query."""
     def __repr__(self) -> str: ...
 
 class Model:
@@ -373,12 +377,18 @@ def lta_star(map: _Grid, start: _XY, goal: _XY, margin: float = 2.0) -> Labels:
     here is a ``TypeError``."""
 
 def encode(
-    map: _Grid, start: _XY, goal: _XY, margin: float = 2.0, walk: bool = False
+    map: _Grid,
+    start: _XY,
+    goal: _XY,
+    margin: float = 2.0,
+    walk: bool = False,
+    *,
+    octile: bool = False,
 ) -> npt.NDArray[np.float32]:
     """The dataset's input encoding of one sample, ``(3, H, W)`` float32 (``(4, H, W)`` with
-    ``walk=True``), on a map given as a path or an array prepared with ``margin``:
-    ``Map(map, margin).encode(start, goal, walk)``. A ``Map`` passed here is a
-    ``TypeError``."""
+    ``walk=True``, ``(5, H, W)`` with ``octile=True``), on a map given as a path or an array
+    prepared with ``margin``: ``Map(map, margin).encode(start, goal, walk, octile=octile)``.
+    A ``Map`` passed here is a ``TypeError``."""
 
 def find_model(path: Optional[_Path] = None) -> str:
     """The path of the guidance model the learned planners would use: ``path`` itself when

@@ -16,20 +16,21 @@ ENDPOINT_RADIUS = 3.0
 
 
 class Dataset:
-    """`channels` is 3 (the plain encoding) or 4 (and the walk channel of `walks.npy`, which
-    the Rust writer computes: cnrrt_dataset::walk_channel)."""
+    """`channels` is 3 (the plain encoding), 4 (and the walk channel of `walks.npy`, which
+    the Rust writer computes: cnrrt_dataset::walk_channel) or 5 (and the octile walk channel
+    of `octile_walks.npy`: cnrrt_dataset::octile_walk_channel)."""
 
     def __init__(self, root: Path, channels: int = 3):
         root = Path(root)
-        if channels not in (3, 4):
-            raise ValueError(f"{channels} input channels: expected 3 or 4")
+        if channels not in (3, 4, 5):
+            raise ValueError(f"{channels} input channels: expected 3, 4 or 5")
         self.channels = channels
-        self.walks = None
-        if channels == 4:
-            walks = root / "walks.npy"
+        self.walks = []
+        for name in ("walks.npy", "octile_walks.npy")[: channels - 3]:
+            walks = root / name
             if not walks.exists():
-                raise FileNotFoundError(f"{walks}: the walk channel needs a dataset written by a cnrrt that writes walks.npy")
-            self.walks = np.load(walks, mmap_mode="r")  # (samples, H, W) uint8
+                raise FileNotFoundError(f"{walks}: {channels} input channels need a dataset written by a cnrrt that writes {name}")
+            self.walks.append(np.load(walks, mmap_mode="r"))  # (samples, H, W) uint8
         self.index = json.loads((root / "index.json").read_text())
         self.maps = np.load(root / "maps.npy")  # (maps, H, W) uint8, 1 = occupied
         self.samples = np.load(root / "samples.npy")  # (samples, 5) int32
@@ -60,7 +61,8 @@ class Dataset:
 
     def encode(self, i: int) -> np.ndarray:
         """(C, H, W) float32: free, occupied, start/goal discs, and with 4 channels the walk
-        channel (its byte / 255, as cnrrt_dataset::encode_input_with_walk)."""
+        channel (its byte / 255, as cnrrt_dataset::encode_input_with_walk), with 5 the octile
+        walk channel after it (cnrrt_dataset::encode_input_with_octile_walk)."""
         m, sx, sy, gx, gy = (int(v) for v in self.samples[i])
         occ = self.maps[m].astype(np.float32)
         ends = np.zeros_like(occ)
@@ -68,8 +70,8 @@ class Dataset:
             d2 = (self._xx - x) ** 2 + (self._yy - y) ** 2
             ends[d2 <= ENDPOINT_RADIUS**2] = 1.0
         planes = [1.0 - occ, occ, ends]
-        if self.walks is not None:
-            planes.append(self.walks[i].astype(np.float32) / np.float32(255))
+        for walks in self.walks:
+            planes.append(walks[i].astype(np.float32) / np.float32(255))
         return np.stack(planes)
 
     def batch(self, idx, rng: np.random.Generator | None = None):

@@ -101,6 +101,7 @@ class UNet(nn.Module):
             f"U-Net ({self.arch}), {kind}, stride-{self.stem_stride} stem, {self.levels} levels, "
             f"base {self.base} channels, ConvTranspose upsampling"
             + (", input with the walk channel" if self.in_channels == 4 else "")
+            + (", input with the walk and octile walk channels" if self.in_channels == 5 else "")
             + (f", a full-resolution refinement of {self.refine_channels} channels" if self.refine_channels else "")
         )
 

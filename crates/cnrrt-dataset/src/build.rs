@@ -1,5 +1,5 @@
 //! Generating a dataset and writing it to disk.
-use crate::encoding::{encode_input, path_mask, walk_channel, waypoint_mask};
+use crate::encoding::{encode_input, octile_walk_channel, path_mask, walk_channel, waypoint_mask};
 use crate::npy;
 use cnrrt_core::{Point, Problem, SeededRng};
 use cnrrt_grid::OccupancyGrid;
@@ -291,7 +291,7 @@ fn write_file(
 }
 
 /// Writes `data` into `dir` (created if needed): `maps.npy`, `samples.npy`, `waypoints.npy`,
-/// `paths.npy`, `waypoint_cells.npy`, `walks.npy`, `encoding_check.npy` and `index.json` (described in `docs/dataset.md`).
+/// `paths.npy`, `waypoint_cells.npy`, `walks.npy`, `octile_walks.npy`, `encoding_check.npy` and `index.json` (described in `docs/dataset.md`).
 pub fn write(data: &Dataset, dir: &Path) -> Result<(), DatasetError> {
     std::fs::create_dir_all(dir).map_err(|source| DatasetError::Io {
         path: dir.display().to_string(),
@@ -363,6 +363,16 @@ pub fn write(data: &Dataset, dir: &Path) -> Result<(), DatasetError> {
     write_file(&dir.join("walks.npy"), |b| {
         npy::write(b, &[data.samples.len(), h, w], &walks)
     })?;
+    drop(walks);
+    // And the octile walk channel, the fifth input channel of octile-walk models.
+    let octile_walks: Vec<u8> = data
+        .samples
+        .par_iter()
+        .flat_map_iter(|s| octile_walk_channel(&data.maps[s.map].planning, &s.start, &s.goal))
+        .collect();
+    write_file(&dir.join("octile_walks.npy"), |b| {
+        npy::write(b, &[data.samples.len(), h, w], &octile_walks)
+    })?;
     let check: Vec<f32> = data
         .samples
         .iter()
@@ -406,6 +416,7 @@ pub fn write(data: &Dataset, dir: &Path) -> Result<(), DatasetError> {
             "waypoint_cells": "waypoint_cells.npy int32 (waypoints, 3): sample, x, y of every LTA* intermediate waypoint",
             "encoding_check": "encoding_check.npy float32 (2, 3, H, W): the Rust encoding of samples 0 and 1",
             "walks": "walks.npy uint8 (samples, H, W): the walk channel (255 on the shortest 4-connected walks, 0 off them), the fourth input channel of walk-encoded models",
+            "octile_walks": "octile_walks.npy uint8 (samples, H, W): the octile walk channel (255 on the cheapest 8-connected walks, 0 off them), the fifth input channel of octile-walk models",
         }),
         splits: serde_json::json!({
             "train": split_of(Split::Train),

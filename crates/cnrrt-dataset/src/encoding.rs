@@ -1,7 +1,9 @@
 //! The one input encoding and the two label masks, shared by the dataset, the Python
 //! training code (`training/`) and the Rust predictor.
 use cnrrt_core::Point;
-use cnrrt_grid::{OccupancyGrid, UNREACHED, grid_step_field, segment_cells};
+use cnrrt_grid::{
+    OCTILE_STRAIGHT, OccupancyGrid, UNREACHED, grid_octile_field, grid_step_field, segment_cells,
+};
 
 /// Input channels.
 pub const CHANNELS: usize = 3;
@@ -98,38 +100,117 @@ pub fn walk_channel_and_steps(
     start: &Point,
     goal: &Point,
 ) -> (Vec<u8>, Option<u32>) {
+    detour_channel(grid, start, goal, grid_step_field, 1)
+}
+
+/// The octile walk channel of a query, row-major, one byte a cell: [`walk_channel`] with
+/// 8-connected walks ([`cnrrt_grid::grid_octile_field`]: a straight step costs
+/// [`OCTILE_STRAIGHT`], a diagonal one [`cnrrt_grid::OCTILE_DIAGONAL`], about √2 times as
+/// much).
+///
+/// A cell's detour `e` is its least start–goal cost through it less the least cost over the
+/// cells, in straight steps (the cost / [`OCTILE_STRAIGHT`]), and its byte is
+/// `round(255 · WALK_SCALE / (WALK_SCALE + e))`, as in the 4-connected channel. That one
+/// ties every staircase through a street grid; this one keeps 255 for a narrower band round
+/// the diagonal, nearer the Euclidean path (docs/model.md). Unreached cells are 0.
+///
+/// ```
+/// use cnrrt_core::Point;
+/// use cnrrt_dataset::{octile_walk_channel, walk_channel};
+/// use cnrrt_grid::OccupancyGrid;
+/// let g = OccupancyGrid::from_ascii("....\n....\n....").unwrap();
+/// let (s, t) = (Point::new(0.0, 0.0), Point::new(2.0, 2.0));
+/// // Every cell of the square lies on a shortest 4-connected walk, only the diagonal on
+/// // an octile one.
+/// assert!(walk_channel(&g, &s, &t).chunks(4).all(|row| row[..3] == [255; 3]));
+/// let q = octile_walk_channel(&g, &s, &t);
+/// assert_eq!((q[0], q[5], q[10]), (255, 255, 255));
+/// assert!(q[1] < 255 && q[2] < q[1]);
+/// ```
+pub fn octile_walk_channel(grid: &OccupancyGrid, start: &Point, goal: &Point) -> Vec<u8> {
+    detour_channel(grid, start, goal, grid_octile_field, OCTILE_STRAIGHT).0
+}
+
+/// The detour channel of two cost fields from the start's and the goal's cells, their costs
+/// in units of `unit` per straight step, and the least start–goal cost in straight steps.
+fn detour_channel(
+    grid: &OccupancyGrid,
+    start: &Point,
+    goal: &Point,
+    field: impl Fn(&OccupancyGrid, (usize, usize)) -> Vec<u32>,
+    unit: u32,
+) -> (Vec<u8>, Option<u32>) {
     let n = grid.width() * grid.height();
     let (Some(s), Some(g)) = (grid.cell_of(start), grid.cell_of(goal)) else {
         return (vec![0; n], None);
     };
-    let (from_start, from_goal) = (grid_step_field(grid, s), grid_step_field(grid, g));
-    // The sum of two reached counts fits below UNREACHED. An occupied start or goal begins
-    // its own walk but is 0 like every occupied cell.
-    let mut through = from_start;
+    let from_goal = field(grid, g);
+    let scale = u64::from(WALK_SCALE * unit);
+    // The start–goal cost through each cell, in place and in 32 bits, one pass over the
+    // cells (the channel at 224² is bound by memory). An occupied start or goal begins its
+    // own walk but is 0 like every occupied cell.
+    let mut through = field(grid, s);
+    let mut overflow = false;
     for ((t, &b), &occupied) in through.iter_mut().zip(&from_goal).zip(grid.cells()) {
         *t = if *t == UNREACHED || b == UNREACHED || occupied {
             UNREACHED
+        } else if let Some(c) = t.checked_add(b).filter(|&c| c != UNREACHED) {
+            c
         } else {
-            *t + b
+            overflow = true;
+            UNREACHED
         };
     }
-    let best = through.iter().copied().min().unwrap_or(UNREACHED);
-    if best == UNREACHED {
-        return (vec![0; n], None);
+    let (channel, best) = if overflow {
+        // Two 4-connected counts always fit; two octile costs may not, on a map of millions
+        // of cells whose one shortest walk covers most of them. Then in 64 bits.
+        let from_start = field(grid, s);
+        let wide: Vec<Option<u64>> = (0..n)
+            .map(|i| {
+                let (a, b) = (from_start[i], from_goal[i]);
+                (a != UNREACHED && b != UNREACHED && !grid.cells()[i])
+                    .then(|| u64::from(a) + u64::from(b))
+            })
+            .collect();
+        let best = wide.iter().flatten().copied().min();
+        let bytes = wide
+            .iter()
+            .map(|t| t.map_or(0, |t| detour_byte(t - best.unwrap_or(t), scale)))
+            .collect();
+        (bytes, best)
+    } else {
+        let Some(best) = through.iter().copied().min().filter(|&b| b != UNREACHED) else {
+            return (vec![0; n], None);
+        };
+        let bytes = through
+            .into_iter()
+            .map(|t| {
+                if t == UNREACHED {
+                    0
+                } else {
+                    detour_byte(u64::from(t - best), scale)
+                }
+            })
+            .collect();
+        (bytes, Some(u64::from(best)))
+    };
+    // The least cost in straight steps; exact for the 4-connected walk (unit 1).
+    (
+        channel,
+        best.and_then(|b| u32::try_from(b / u64::from(unit)).ok()),
+    )
+}
+
+/// `round(255 · scale / (scale + detour))` in integers, so every platform writes the same
+/// bytes; 0 once the detour passes 510 · scale, where the byte rounds to 0.
+#[inline]
+fn detour_byte(detour: u64, scale: u64) -> u8 {
+    if detour > 510 * scale {
+        return 0;
     }
-    let channel = through
-        .into_iter()
-        .map(|t| {
-            if t == UNREACHED {
-                0
-            } else {
-                let d = WALK_SCALE + (t - best);
-                // Integer rounding, so every platform writes the same bytes.
-                ((255 * WALK_SCALE + d / 2) / d) as u8
-            }
-        })
-        .collect();
-    (channel, Some(best))
+    // Fits 32 bits: 255 · scale + d / 2 is at most 511 · scale, scale at most 16 · 70.
+    let (scale, d) = (scale as u32, (scale + detour) as u32);
+    ((255 * scale + d / 2) / d) as u8
 }
 
 /// The walk encoding of a query: [`encode_input`]'s three channels, then the walk channel
@@ -150,6 +231,39 @@ pub fn encode_input_with_walk(grid: &OccupancyGrid, start: &Point, goal: &Point)
     let mut x = encode_input(grid, start, goal);
     x.extend(
         walk_channel(grid, start, goal)
+            .into_iter()
+            .map(|q| f32::from(q) / 255.0),
+    );
+    x
+}
+
+/// Input channels of the octile walk encoding ([`encode_input_with_octile_walk`]): the four
+/// of [`encode_input_with_walk`] and the octile walk channel ([`octile_walk_channel`]).
+pub const OCTILE_WALK_CHANNELS: usize = 5;
+
+/// The octile walk encoding of a query: [`encode_input_with_walk`]'s four channels, then the
+/// octile walk channel ([`octile_walk_channel`]) as its byte / 255, `5 × height × width`
+/// row-major `f32`. Models whose input has five channels read this.
+///
+/// ```
+/// use cnrrt_core::Point;
+/// use cnrrt_dataset::{encode_input_with_octile_walk, encode_input_with_walk};
+/// use cnrrt_grid::OccupancyGrid;
+/// let g = OccupancyGrid::from_ascii("....\n....").unwrap();
+/// let (s, t) = (Point::new(0.0, 0.0), Point::new(3.0, 0.0));
+/// let x = encode_input_with_octile_walk(&g, &s, &t);
+/// assert_eq!(&x[..32], &encode_input_with_walk(&g, &s, &t)[..]);
+/// assert_eq!(x.len(), 5 * 8);
+/// assert_eq!(x[32], 1.0); // the start's cell is on the shortest octile walk
+/// ```
+pub fn encode_input_with_octile_walk(
+    grid: &OccupancyGrid,
+    start: &Point,
+    goal: &Point,
+) -> Vec<f32> {
+    let mut x = encode_input_with_walk(grid, start, goal);
+    x.extend(
+        octile_walk_channel(grid, start, goal)
             .into_iter()
             .map(|q| f32::from(q) / 255.0),
     );
@@ -197,4 +311,28 @@ pub fn path_mask(grid: &OccupancyGrid, path: &[Point]) -> Vec<u8> {
         }
     }
     m
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Costs of 2³¹ and more, whose sums leave 32 bits, give the bytes the same detours give
+    /// at small costs: the 64-bit path measures from the same least cost.
+    #[test]
+    fn detours_of_costs_past_32_bits_match_small_ones() {
+        fn field(base: u32) -> impl Fn(&OccupancyGrid, (usize, usize)) -> Vec<u32> {
+            move |g, from| {
+                (0..g.width())
+                    .map(|c| base + 70 * c.abs_diff(from.1) as u32)
+                    .collect()
+            }
+        }
+        let g = OccupancyGrid::from_ascii("....").unwrap();
+        let (s, t) = (Point::new(1.0, 0.0), Point::new(2.0, 0.0));
+        let expected = (vec![227, 255, 255, 227], Some(1));
+        assert_eq!(detour_channel(&g, &s, &t, field(0), 70), expected);
+        let (bytes, _) = detour_channel(&g, &s, &t, field(1 << 31), 70);
+        assert_eq!(bytes, expected.0);
+    }
 }

@@ -24,9 +24,9 @@ pub use build::{
     Dataset, DatasetError, DatasetOptions, MapKind, MapRecord, Sample, Split, build, write,
 };
 pub use encoding::{
-    CHANNELS, ENDPOINT_RADIUS, PATH_RADIUS, WALK_CHANNELS, WALK_SCALE, WAYPOINT_RADIUS,
-    encode_input, encode_input_with_walk, path_mask, walk_channel, walk_channel_and_steps,
-    waypoint_mask,
+    CHANNELS, ENDPOINT_RADIUS, OCTILE_WALK_CHANNELS, PATH_RADIUS, WALK_CHANNELS, WALK_SCALE,
+    WAYPOINT_RADIUS, encode_input, encode_input_with_octile_walk, encode_input_with_walk,
+    octile_walk_channel, path_mask, walk_channel, walk_channel_and_steps, waypoint_mask,
 };
 #[cfg(feature = "progress")]
 pub use progress::progress_bar;

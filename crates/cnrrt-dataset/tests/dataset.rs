@@ -2,10 +2,13 @@
 use cnrrt_core::Point;
 use cnrrt_corners::convex_corners;
 use cnrrt_dataset::{
-    DatasetOptions, Split, WALK_SCALE, build, encode_input, encode_input_with_walk, npy, path_mask,
-    walk_channel, waypoint_mask, write,
+    DatasetOptions, Split, WALK_SCALE, build, encode_input, encode_input_with_octile_walk,
+    encode_input_with_walk, npy, octile_walk_channel, path_mask, walk_channel, waypoint_mask,
+    write,
 };
-use cnrrt_grid::{OccupancyGrid, grid_steps, segment_cells};
+use cnrrt_grid::{
+    OCTILE_STRAIGHT, OccupancyGrid, UNREACHED, grid_octile_field, grid_steps, segment_cells,
+};
 use proptest::prelude::*;
 
 fn small() -> DatasetOptions {
@@ -144,6 +147,7 @@ fn files_are_valid_npy_with_the_documented_shapes() {
         ("paths.npy", "(6, 224, 28)", "|u1"),
         ("encoding_check.npy", "(2, 3, 224, 224)", "<f4"),
         ("walks.npy", "(6, 224, 224)", "|u1"),
+        ("octile_walks.npy", "(6, 224, 224)", "|u1"),
     ] {
         let bytes = std::fs::read(dir.join(file)).unwrap();
         assert_eq!(&bytes[..8], b"\x93NUMPY\x01\x00", "{file}");
@@ -178,6 +182,18 @@ fn files_are_valid_npy_with_the_documented_shapes() {
             q.contains(&255),
             "sample {i}: LTA* joined it, so a walk exists"
         );
+    }
+    // And octile_walks.npy each sample's octile walk channel.
+    let bytes = std::fs::read(dir.join("octile_walks.npy")).unwrap();
+    let len = u16::from_le_bytes([bytes[8], bytes[9]]) as usize;
+    for (i, s) in data.samples.iter().enumerate() {
+        let q = octile_walk_channel(&data.maps[s.map].planning, &s.start, &s.goal);
+        assert_eq!(
+            &bytes[10 + len + i * n..10 + len + (i + 1) * n],
+            &q[..],
+            "sample {i}"
+        );
+        assert!(q.contains(&255), "sample {i}");
     }
     let index: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("index.json")).unwrap()).unwrap();
@@ -306,6 +322,64 @@ proptest! {
                 prop_assert_eq!(q[i], 0);
             }
         }
+    }
+}
+
+/// The octile walk channel's byte from its definition, in floating point: the octile costs
+/// start → cell and cell → goal ([`grid_octile_field`], checked against a relaxation by the
+/// segment rule in cnrrt-grid) against the least such sum, in straight steps.
+fn octile_walk_by_definition(g: &OccupancyGrid, s: (usize, usize), t: (usize, usize)) -> Vec<u8> {
+    let (a, b) = (grid_octile_field(g, s), grid_octile_field(g, t));
+    let through: Vec<Option<f64>> = (0..a.len())
+        .map(|i| {
+            (a[i] != UNREACHED && b[i] != UNREACHED && !g.cells()[i])
+                .then(|| f64::from(a[i]) + f64::from(b[i]))
+        })
+        .collect();
+    let Some(best) = through.iter().flatten().copied().reduce(f64::min) else {
+        return vec![0; a.len()];
+    };
+    through
+        .iter()
+        .map(|t| match t {
+            Some(t) => {
+                let e = (t - best) / f64::from(OCTILE_STRAIGHT);
+                (255.0 * f64::from(WALK_SCALE) / (f64::from(WALK_SCALE) + e)).round() as u8
+            }
+            None => 0,
+        })
+        .collect()
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(150))]
+    /// Against its definition, the same from either end, 255 on the endpoints of a joined
+    /// query and only on cells the 4-connected channel also gives 255 or less, 0 where that
+    /// one is 0 (the same cells are reached), and in the five-channel encoding after the four.
+    #[test]
+    fn octile_walk_channel_follows_its_definition(
+        (w, h) in (1usize..14, 1usize..14),
+        bits in proptest::collection::vec(proptest::bool::weighted(0.3), 14 * 14),
+        ends in ((0usize..14, 0usize..14), (0usize..14, 0usize..14)),
+    ) {
+        let g = OccupancyGrid::from_cells(w, h, bits[..w * h].to_vec()).unwrap();
+        let (s, t) = ((ends.0.0 % h, ends.0.1 % w), (ends.1.0 % h, ends.1.1 % w));
+        let point = |(r, c): (usize, usize)| Point::new(c as f64, r as f64);
+        let q = octile_walk_channel(&g, &point(s), &point(t));
+        prop_assert_eq!(&q, &octile_walk_by_definition(&g, s, t));
+        prop_assert_eq!(&q, &octile_walk_channel(&g, &point(t), &point(s)));
+        let four = walk_channel(&g, &point(s), &point(t));
+        for i in 0..w * h {
+            prop_assert_eq!(q[i] == 0, four[i] == 0, "cell {}", i);
+        }
+        if g.get(s.0, s.1) == Some(false) && grid_steps(&g, s, t).is_some() {
+            prop_assert_eq!(q[s.0 * w + s.1], 255);
+            prop_assert_eq!(q[t.0 * w + t.1], 255);
+        }
+        let x = encode_input_with_octile_walk(&g, &point(s), &point(t));
+        prop_assert_eq!(&x[..4 * w * h], &encode_input_with_walk(&g, &point(s), &point(t))[..]);
+        let fifth: Vec<f32> = q.iter().map(|&b| f32::from(b) / 255.0).collect();
+        prop_assert_eq!(&x[4 * w * h..], &fifth[..]);
     }
 }
 

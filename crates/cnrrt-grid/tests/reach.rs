@@ -1,7 +1,10 @@
 //! `Regions` against a search that uses the segment rule itself: moves to any cell within
 //! two rows and columns whose straight segment is valid.
 use cnrrt_core::Validity;
-use cnrrt_grid::{OccupancyGrid, Regions, UNREACHED, grid_step_field, grid_steps};
+use cnrrt_grid::{
+    OCTILE_DIAGONAL, OCTILE_STRAIGHT, OccupancyGrid, Regions, UNREACHED, grid_octile_field,
+    grid_step_field, grid_steps,
+};
 use proptest::prelude::*;
 
 fn reachable_by_segments(g: &OccupancyGrid, from: (usize, usize)) -> Vec<bool> {
@@ -125,5 +128,95 @@ proptest! {
         }
         prop_assert_eq!(grid_steps(&g, from, (h, 0)), None);
         prop_assert!(grid_step_field(&g, (h, 0)).iter().all(|&s| s == UNREACHED));
+    }
+}
+
+/// Least 8-connected walk costs by relaxation (Bellman–Ford), a step allowed when the
+/// segment between the two cell centres is valid by the segment rule itself: the reference
+/// for `grid_octile_field`, which tests a diagonal's two side cells instead. Walks begin at
+/// `from` even when it is occupied; they pass only free cells.
+fn octile_by_relaxation(g: &OccupancyGrid, from: (usize, usize)) -> Vec<Option<u32>> {
+    let (w, h) = (g.width(), g.height());
+    // The start's own cell does not block its first step (the field's rule): test the
+    // segments on a copy where it is free. No shorter walk passes through it again.
+    let mut cells = g.cells().to_vec();
+    cells[from.0 * w + from.1] = false;
+    let open = OccupancyGrid::from_cells(w, h, cells).unwrap();
+    let mut d: Vec<Option<u32>> = vec![None; w * h];
+    d[from.0 * w + from.1] = Some(0);
+    loop {
+        let mut changed = false;
+        for r in 0..h {
+            for c in 0..w {
+                if g.get(r, c) != Some(false) {
+                    continue;
+                }
+                let b = OccupancyGrid::cell_center(r, c);
+                let mut best: Option<u32> = None;
+                for dr in -1isize..=1 {
+                    for dc in -1isize..=1 {
+                        let (rr, cc) = (r as isize + dr, c as isize + dc);
+                        if (dr, dc) == (0, 0) || rr < 0 || cc < 0 {
+                            continue;
+                        }
+                        let (rr, cc) = (rr as usize, cc as usize);
+                        let Some(Some(x)) = (rr < h && cc < w).then(|| d[rr * w + cc]) else {
+                            continue;
+                        };
+                        let a = OccupancyGrid::cell_center(rr, cc);
+                        if open.is_valid_segment(&a, &b) {
+                            let step = if dr != 0 && dc != 0 {
+                                OCTILE_DIAGONAL
+                            } else {
+                                OCTILE_STRAIGHT
+                            };
+                            best = Some(best.map_or(x + step, |y: u32| y.min(x + step)));
+                        }
+                    }
+                }
+                if let Some(b) = best
+                    && d[r * w + c].is_none_or(|x| b < x)
+                {
+                    d[r * w + c] = Some(b);
+                    changed = true;
+                }
+            }
+        }
+        if !changed {
+            return d;
+        }
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(200))]
+    #[test]
+    fn the_octile_field_equals_relaxation_by_the_segment_rule(
+        (w, h) in (1usize..16, 1usize..16),
+        bits in proptest::collection::vec(proptest::bool::weighted(0.35), 16 * 16),
+        from in (0usize..16, 0usize..16),
+    ) {
+        let g = OccupancyGrid::from_cells(w, h, bits[..w * h].to_vec()).unwrap();
+        let from = (from.0 % h, from.1 % w);
+        let walks = octile_by_relaxation(&g, from);
+        let field = grid_octile_field(&g, from);
+        let steps = grid_step_field(&g, from);
+        for r in 0..h {
+            for c in 0..w {
+                let i = r * w + c;
+                let cost = (field[i] != UNREACHED).then_some(field[i]);
+                prop_assert_eq!(cost, walks[i], "to {:?}", (r, c));
+                // The same cells are reached as by 4-connected walks, never at more cost
+                // than those, nor less than the octile distance.
+                prop_assert_eq!(cost.is_some(), steps[i] != UNREACHED);
+                if let Some(x) = cost {
+                    prop_assert!(x <= steps[i] * OCTILE_STRAIGHT);
+                    let (dr, dc) = (from.0.abs_diff(r) as u32, from.1.abs_diff(c) as u32);
+                    let straight = dr.max(dc) - dr.min(dc);
+                    prop_assert!(x >= straight * OCTILE_STRAIGHT + dr.min(dc) * OCTILE_DIAGONAL);
+                }
+            }
+        }
+        prop_assert!(grid_octile_field(&g, (h, 0)).iter().all(|&s| s == UNREACHED));
     }
 }

@@ -1,7 +1,8 @@
 //! Inference on one 224×224 map (the paper's query size), on one core, the walk channel a
-//! four-channel model reads, and the model load; the walk channel and the squashed inference
-//! on the 1024² Berlin street map too, where the walk's two searches cover a million cells,
-//! with the `detail` frame rule's decision beside it (`predict_1024/detail`).
+//! four-channel model reads (and the octile walk channel a five-channel one reads), and the
+//! model load; the walk channels and the squashed inference on the 1024² Berlin street map
+//! too, where the walk's two searches cover a million cells, with the `detail` frame rule's
+//! decision beside it (`predict_1024/detail`).
 //! The model is `fixtures/models/guidance.onnx`, or the file named by `CNRRT_BENCH_MODEL`.
 use cnrrt_core::Point;
 use cnrrt_grid::OccupancyGrid;
@@ -64,10 +65,17 @@ fn inference(c: &mut Criterion) {
     c.bench_function("walk_channel_224", |b| {
         b.iter(|| cnrrt_dataset::walk_channel(black_box(&grid), &start, &goal))
     });
+    // The fifth of an octile-walk model: two searches over 8-connected walks (docs/model.md).
+    c.bench_function("octile_walk_channel_224", |b| {
+        b.iter(|| cnrrt_dataset::octile_walk_channel(black_box(&grid), &start, &goal))
+    });
     let berlin = berlin_1024();
     let (from, to) = (free_near(&berlin, 16, 16), free_near(&berlin, 1008, 1008));
     c.bench_function("walk_channel_1024", |b| {
         b.iter(|| cnrrt_dataset::walk_channel(black_box(&berlin), &from, &to))
+    });
+    c.bench_function("octile_walk_channel_1024", |b| {
+        b.iter(|| cnrrt_dataset::octile_walk_channel(black_box(&berlin), &from, &to))
     });
     let mut large = c.benchmark_group("predict_1024");
     large.sample_size(20);

@@ -13,7 +13,8 @@
 //!
 //! The model contract: one float32 input `1×3×224×224` in the encoding of
 //! [`cnrrt_dataset::encode_input`], or `1×4×224×224` in the walk encoding of
-//! [`cnrrt_dataset::encode_input_with_walk`] (the predictor reads which from the file), and
+//! [`cnrrt_dataset::encode_input_with_walk`], or `1×5×224×224` in the octile walk encoding of
+//! [`cnrrt_dataset::encode_input_with_octile_walk`] (the predictor reads which from the file), and
 //! one float32 output `1×2×224×224` of probabilities. A model
 //! whose file leaves height and width free (as `training/train.py` exports it) also runs on
 //! larger frames. Maps of another size are fitted to the model by [`ModelFrame`] under a
@@ -53,5 +54,8 @@ pub const INPUT_CHANNELS: usize = cnrrt_dataset::CHANNELS;
 /// Input channels of the walk encoding (those three and the walk channel,
 /// [`cnrrt_dataset::walk_channel`]); a model whose file declares four reads it.
 pub const WALK_INPUT_CHANNELS: usize = cnrrt_dataset::WALK_CHANNELS;
+/// Input channels of the octile walk encoding (those four and the octile walk channel,
+/// [`cnrrt_dataset::octile_walk_channel`]); a model whose file declares five reads it.
+pub const OCTILE_INPUT_CHANNELS: usize = cnrrt_dataset::OCTILE_WALK_CHANNELS;
 /// Output channels: 0 = waypoint regions, 1 = path regions.
 pub const OUTPUT_CHANNELS: usize = 2;

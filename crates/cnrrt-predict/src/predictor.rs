@@ -1,6 +1,8 @@
 //! Loading the ONNX model with tract and running it.
 use crate::frame::{FramePolicy, ModelFrame};
-use crate::{INPUT_CHANNELS, MODEL_SIDE, OUTPUT_CHANNELS, WALK_INPUT_CHANNELS};
+use crate::{
+    INPUT_CHANNELS, MODEL_SIDE, OCTILE_INPUT_CHANNELS, OUTPUT_CHANNELS, WALK_INPUT_CHANNELS,
+};
 use cnrrt_core::Point;
 use cnrrt_grid::{Mask, OccupancyGrid};
 use std::collections::HashMap;
@@ -45,7 +47,7 @@ pub enum PredictError {
     },
     /// The model's input has the wrong number of channels.
     #[error(
-        "model {name} takes {found} input channels; expected 3 (free, occupied, start/goal) or 4 (those and the walk channel)"
+        "model {name} takes {found} input channels; expected 3 (free, occupied, start/goal), 4 (those and the walk channel) or 5 (those and the octile walk channel)"
     )]
     InputChannels {
         /// The model's path or name.
@@ -268,8 +270,9 @@ impl Predictor {
         self.any_size
     }
 
-    /// The input channels the model reads: 3 ([`cnrrt_dataset::encode_input`]) or 4, the walk
-    /// encoding ([`cnrrt_dataset::encode_input_with_walk`]); chosen from the file's input.
+    /// The input channels the model reads: 3 ([`cnrrt_dataset::encode_input`]), 4, the walk
+    /// encoding ([`cnrrt_dataset::encode_input_with_walk`]) or 5, the octile walk encoding
+    /// ([`cnrrt_dataset::encode_input_with_octile_walk`]); chosen from the file's input.
     ///
     /// ```no_run
     /// use cnrrt_predict::{Predictor, WALK_INPUT_CHANNELS};
@@ -325,7 +328,8 @@ impl Predictor {
         // The walk channel, on the planning grid at its own resolution, when the model reads
         // it or the policy decides by it: computed once for both.
         let by_content = large && matches!(policy, FramePolicy::Detail { .. });
-        let walk = (self.channels == WALK_INPUT_CHANNELS || by_content)
+        let reads_walk = self.channels >= WALK_INPUT_CHANNELS;
+        let walk = (reads_walk || by_content)
             .then(|| cnrrt_dataset::walk_channel_and_steps(grid, start, goal));
         let frame = match &walk {
             Some((channel, steps)) if by_content => {
@@ -339,10 +343,16 @@ impl Predictor {
         let model_grid = frame.grid(grid);
         let mut input =
             cnrrt_dataset::encode_input(&model_grid, &frame.to_model(start), &frame.to_model(goal));
-        if let (true, Some((channel, _))) = (self.channels == WALK_INPUT_CHANNELS, &walk) {
+        if let (true, Some((channel, _))) = (reads_walk, &walk) {
             // Pooled into the frame: on a 224 map this is `encode_input_with_walk` exactly,
             // and on a larger one the walk keeps the narrow passages that squashing closes.
             let pooled = frame.to_frame_max(channel);
+            input.extend(pooled.into_iter().map(|q| f32::from(q) / 255.0));
+        }
+        if self.channels == OCTILE_INPUT_CHANNELS {
+            // Likewise `encode_input_with_octile_walk` on a 224 map.
+            let octile = cnrrt_dataset::octile_walk_channel(grid, start, goal);
+            let pooled = frame.to_frame_max(&octile);
             input.extend(pooled.into_iter().map(|q| f32::from(q) / 255.0));
         }
         let (fw, fh) = (frame.frame_width(), frame.frame_height());
@@ -363,7 +373,8 @@ impl Predictor {
 
     /// Runs the model on an encoded input (`C × 224 × 224`, channel-major, as
     /// [`cnrrt_dataset::encode_input`] makes it for `C` = 3, or
-    /// [`cnrrt_dataset::encode_input_with_walk`] for `C` = 4: see [`Self::input_channels`]);
+    /// [`cnrrt_dataset::encode_input_with_walk`] for `C` = 4, or
+    /// [`cnrrt_dataset::encode_input_with_octile_walk`] for `C` = 5: see [`Self::input_channels`]);
     /// returns `2 × 224 × 224` probabilities.
     pub fn run_encoded(&self, input: &[f32]) -> Result<Vec<f32>, PredictError> {
         self.run_frame(input, MODEL_SIDE, MODEL_SIDE)
@@ -453,7 +464,8 @@ fn first_line(e: &TractError) -> String {
 /// Checks what the file declares before tract is asked to run it at 1×C×224×224, so a wrong
 /// model gets a specific error rather than a failure deep in the optimiser. Returns whether
 /// height and width are left free (the model runs on any frame size), and the input channels:
-/// 3 (the plain encoding, also when the file leaves them free) or 4 (with the walk channel).
+/// 3 (the plain encoding, also when the file leaves them free), 4 (with the walk channel) or
+/// 5 (and the octile walk channel).
 fn check_declared_input(model: &InferenceModel, name: &str) -> Result<(bool, usize), PredictError> {
     if model.inputs.len() != 1 {
         return Err(PredictError::InputShape {
@@ -494,6 +506,7 @@ fn check_declared_input(model: &InferenceModel, name: &str) -> Result<(bool, usi
     }
     let channels = match dims.get(1) {
         Some(Some(c)) if *c == WALK_INPUT_CHANNELS as i64 => WALK_INPUT_CHANNELS,
+        Some(Some(c)) if *c == OCTILE_INPUT_CHANNELS as i64 => OCTILE_INPUT_CHANNELS,
         _ => INPUT_CHANNELS,
     };
     if let Some(Some(c)) = dims.get(1)

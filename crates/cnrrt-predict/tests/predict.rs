@@ -50,14 +50,14 @@ fn assert_top_left_equal(map: &Prediction, padded: &Prediction) {
     }
 }
 
-/// A parity input as the network reads it: channels 0-2 are stored as 0 or 1, a walk channel
-/// (3) as its byte (training/parity.py).
+/// A parity input as the network reads it: channels 0-2 are stored as 0 or 1, the walk
+/// channels (3 and the octile one, 4) as their bytes (training/parity.py).
 fn decode_input(bytes: &[u8], cells: usize) -> Vec<f32> {
     bytes
         .iter()
         .enumerate()
         .map(|(i, &v)| {
-            if i / cells == 3 {
+            if i / cells >= 3 {
                 f32::from(v) / 255.0
             } else {
                 f32::from(v)
@@ -264,11 +264,12 @@ fn the_python_input_is_the_rust_encoding_of_the_same_sample() {
             sample[k][1].as_f64().unwrap(),
         )
     };
-    let ours = if shipped().input_channels() == cnrrt_predict::WALK_INPUT_CHANNELS {
-        cnrrt_dataset::encode_input_with_walk(&map.planning, &xy("start"), &xy("goal"))
-    } else {
-        cnrrt_dataset::encode_input(&map.planning, &xy("start"), &xy("goal"))
+    let encode = match shipped().input_channels() {
+        cnrrt_predict::OCTILE_INPUT_CHANNELS => cnrrt_dataset::encode_input_with_octile_walk,
+        cnrrt_predict::WALK_INPUT_CHANNELS => cnrrt_dataset::encode_input_with_walk,
+        _ => cnrrt_dataset::encode_input,
     };
+    let ours = encode(&map.planning, &xy("start"), &xy("goal"));
     let (_, _, python) = read_npy(&dir.join("input.npy"));
     assert_eq!(ours, decode_input(&python, 224 * 224));
 }
@@ -480,4 +481,50 @@ fn a_four_channel_model_reads_the_walk_of_the_planning_grid() {
     let got = p.predict(&big, &s, &g).unwrap();
     assert_eq!(got.probabilities(MaskKind::Waypoint), &pooled[..]);
     assert!(got.probabilities(MaskKind::Waypoint)[400 * 448 + 400] > 0.9);
+}
+
+/// A five-channel model is fed the octile walk encoding: on a 224 map exactly
+/// `encode_input_with_octile_walk`, and on a larger one each walk of the full-resolution
+/// grid pooled into the frame.
+#[test]
+fn a_five_channel_model_reads_both_walks_of_the_planning_grid() {
+    let p = Predictor::load(test_model("octile_selector.onnx")).unwrap();
+    assert_eq!(p.input_channels(), cnrrt_predict::OCTILE_INPUT_CHANNELS);
+    let to_f32 = |q: &[u8]| {
+        q.iter()
+            .map(|&b| f32::from(b) / 255.0)
+            .collect::<Vec<f32>>()
+    };
+    // Open ground with a block in the middle: the octile walk's band is narrower than the
+    // 4-connected one, so the two channels differ.
+    let block = |side: usize| {
+        move |r: usize, c: usize| {
+            (side / 3..side / 2).contains(&r) && (side / 3..side / 2).contains(&c)
+        }
+    };
+    let grid = OccupancyGrid::from_fn(224, 224, block(224)).unwrap();
+    let (s, g) = (Point::new(20.0, 30.0), Point::new(200.0, 190.0));
+    let got = p.predict(&grid, &s, &g).unwrap();
+    let octile = to_f32(&cnrrt_dataset::octile_walk_channel(&grid, &s, &g));
+    let four = to_f32(&cnrrt_dataset::walk_channel(&grid, &s, &g));
+    assert_ne!(octile, four);
+    assert_eq!(got.probabilities(MaskKind::Waypoint), &octile[..]);
+    assert_eq!(got.probabilities(MaskKind::Path), &four[..]);
+    let x = cnrrt_dataset::encode_input_with_octile_walk(&grid, &s, &g);
+    assert_eq!(&x[4 * 224 * 224..], &octile[..]);
+
+    // 448 a side, squashed 2:1: each channel is its full-resolution walk, max-pooled.
+    let big = OccupancyGrid::from_fn(448, 448, block(448)).unwrap();
+    let (s, g) = (Point::new(40.0, 60.0), Point::new(400.0, 380.0));
+    let frame = ModelFrame::new(448, 448);
+    let pooled = |q: Vec<u8>| frame.to_map(&to_f32(&frame.to_frame_max(&q)));
+    let got = p.predict(&big, &s, &g).unwrap();
+    assert_eq!(
+        got.probabilities(MaskKind::Waypoint),
+        &pooled(cnrrt_dataset::octile_walk_channel(&big, &s, &g))[..]
+    );
+    assert_eq!(
+        got.probabilities(MaskKind::Path),
+        &pooled(cnrrt_dataset::walk_channel(&big, &s, &g))[..]
+    );
 }

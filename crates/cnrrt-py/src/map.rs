@@ -177,32 +177,36 @@ impl Map {
         Labels::new(py, raw)
     }
 
-    /// The dataset's input encoding of `query`, `(3, H, W)` float32, or `(4, H, W)` with the
-    /// walk channel.
+    /// The dataset's input encoding of `query`, `(3, H, W)` float32, `(4, H, W)` with the
+    /// walk channel, `(5, H, W)` with the octile walk channel too.
     fn encoding<'py>(
         &self,
         py: Python<'py>,
         query: Query,
         walk: bool,
+        octile: bool,
     ) -> PyResult<Bound<'py, PyArray3<f32>>> {
         let map = &self.inner;
+        let (encode, channels): (fn(&_, &_, &_) -> Vec<f32>, usize) = if octile {
+            (
+                cnrrt_dataset::encode_input_with_octile_walk,
+                cnrrt_dataset::OCTILE_WALK_CHANNELS,
+            )
+        } else if walk {
+            (
+                cnrrt_dataset::encode_input_with_walk,
+                cnrrt_dataset::WALK_CHANNELS,
+            )
+        } else {
+            (cnrrt_dataset::encode_input, cnrrt_dataset::CHANNELS)
+        };
         let x = py
             .detach(|| -> Result<Vec<f32>, PlanError> {
                 let problem = map.problem(&query)?;
-                let encode = if walk {
-                    cnrrt_dataset::encode_input_with_walk
-                } else {
-                    cnrrt_dataset::encode_input
-                };
                 Ok(encode(map.planning(), &problem.start, &problem.goal))
             })
             .or_raise()?;
         let grid = map.planning();
-        let channels = if walk {
-            cnrrt_dataset::WALK_CHANNELS
-        } else {
-            cnrrt_dataset::CHANNELS
-        };
         PyArray1::from_vec(py, x).reshape([channels, grid.height(), grid.width()])
     }
 }
@@ -425,16 +429,19 @@ impl Map {
     /// ``(3, H, W)`` float32 — 1 where the planning grid is free, 1 where it is occupied, 1
     /// within 3 cells of the start or the goal. With ``walk=True``, ``(4, H, W)``: channel 3
     /// is the walk channel (docs/dataset.md), what a four-channel model reads and
-    /// ``walks.npy`` stores as bytes. Raises ``PlanError`` for a bad query.
-    #[pyo3(signature = (start, goal, walk = false))]
+    /// ``walks.npy`` stores as bytes. With ``octile=True``, ``(5, H, W)``: those four and
+    /// channel 4, the octile walk channel (``octile_walks.npy``), what a five-channel model
+    /// reads. Raises ``PlanError`` for a bad query.
+    #[pyo3(signature = (start, goal, walk = false, *, octile = false))]
     fn encode<'py>(
         &self,
         py: Python<'py>,
         start: &Bound<'_, PyAny>,
         goal: &Bound<'_, PyAny>,
         walk: bool,
+        octile: bool,
     ) -> PyResult<Bound<'py, PyArray3<f32>>> {
-        self.encoding(py, query(start, goal)?, walk)
+        self.encoding(py, query(start, goal)?, walk, octile)
     }
 
     fn __repr__(&self) -> String {
@@ -556,10 +563,10 @@ pub fn lta_star(
 }
 
 /// The dataset's input encoding of one sample, ``(3, H, W)`` float32 (``(4, H, W)`` with
-/// ``walk=True``), on a map given as a path or an array prepared with ``margin``:
-/// ``Map(map, margin).encode(start, goal, walk)``.
+/// ``walk=True``, ``(5, H, W)`` with ``octile=True``), on a map given as a path or an array
+/// prepared with ``margin``: ``Map(map, margin).encode(start, goal, walk, octile=octile)``.
 #[pyfunction]
-#[pyo3(signature = (map, start, goal, margin = cnrrt::grid::DEFAULT_MARGIN, walk = false))]
+#[pyo3(signature = (map, start, goal, margin = cnrrt::grid::DEFAULT_MARGIN, walk = false, *, octile = false))]
 pub fn encode<'py>(
     py: Python<'py>,
     map: &Bound<'_, PyAny>,
@@ -567,7 +574,8 @@ pub fn encode<'py>(
     goal: &Bound<'_, PyAny>,
     margin: f64,
     walk: bool,
+    octile: bool,
 ) -> PyResult<Bound<'py, PyArray3<f32>>> {
     let query = query(start, goal)?;
-    one_call_map(py, map, margin, "encode")?.encoding(py, query, walk)
+    one_call_map(py, map, margin, "encode")?.encoding(py, query, walk, octile)
 }

@@ -52,7 +52,7 @@ def reader(dataset):
         for k in ("cnrrt_train.data", "cnrrt_train"):
             sys.modules.pop(k, None)
         data = importlib.import_module("cnrrt_train.data")
-        yield data.Dataset(dataset), data.Dataset(dataset, channels=4)
+        yield data.Dataset(dataset), data.Dataset(dataset, channels=4), data.Dataset(dataset, channels=5)
     finally:
         sys.path.remove(str(training))
         for k, v in saved.items():
@@ -73,13 +73,14 @@ def test_the_dataset_has_what_docs_dataset_md_says(dataset):
 
 
 def test_encode_and_lta_star_reproduce_every_sample(dataset, reader):
-    reader, walk_reader = reader
+    reader, walk_reader, octile_reader = reader
     maps = np.load(dataset / "maps.npy")
     samples = np.load(dataset / "samples.npy")
     waypoints_packed = np.load(dataset / "waypoints.npy")
     paths_packed = np.load(dataset / "paths.npy")
     check = np.load(dataset / "encoding_check.npy")
     walks = np.load(dataset / "walks.npy")
+    octile_walks = np.load(dataset / "octile_walks.npy")
     index = json.loads((dataset / "index.json").read_text())
     h, w = maps.shape[1:]
     assert len(reader.samples) == len(samples) > 0
@@ -114,6 +115,13 @@ def test_encode_and_lta_star_reproduce_every_sample(dataset, reader):
         np.testing.assert_array_equal(xw[:3], x)
         np.testing.assert_array_equal(xw[3], walks[i].astype(np.float32) / np.float32(255), err_msg=f"sample {i}: walk")
         np.testing.assert_array_equal(xw, walk_reader.encode(i), err_msg=f"sample {i}: the reader's walk encoding")
+        # The octile walk encoding: those four, then octile_walks.npy's bytes / 255.
+        xo = m.encode(start, goal, octile=True)
+        assert xo.shape == (5, h, w) and xo.dtype == np.float32
+        np.testing.assert_array_equal(xo[:4], xw)
+        np.testing.assert_array_equal(xo[4], octile_walks[i].astype(np.float32) / np.float32(255), err_msg=f"sample {i}: octile walk")
+        np.testing.assert_array_equal(xo, octile_reader.encode(i), err_msg=f"sample {i}: the reader's octile walk encoding")
+        np.testing.assert_array_equal(cnrrt.encode(planning, start, goal, margin=0.0, octile=True), xo)
         again = m.lta_star(start, goal)
         assert again.length == pytest.approx(labels.length, rel=1e-12)
     assert index["margin"] == 2.0

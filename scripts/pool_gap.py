@@ -1,0 +1,100 @@
+"""The shipped model's paper-profile gap to the label on two held-out samples pooled, and two
+models paired on one sample: reads the gap.json files that `cnrrt-bench gap` writes.
+
+    python3 scripts/pool_gap.py docs/results/gap-wide/gap.json docs/results/octile-walk/gap.json \
+        --model fixtures/models/guidance.onnx --model target/models/fifth-model/guidance.onnx \
+        --against target/candidates/octile-32/guidance.onnx > docs/results/octile-walk/pooled.md
+
+Each `--model` names the model's column in the file of the same position (the same network
+may sit under different paths); `--against` names a model of the last file, compared with
+that file's `--model` problem by problem. The gap and its interval are computed as the
+benchmark computes them: the mean over the problems of each problem's mean paired difference,
+± the half-width of its 95 % interval with the problem as the unit (Student's t).
+"""
+import argparse
+import json
+import math
+import statistics
+import sys
+from pathlib import Path
+
+
+def t_975(df: int) -> float:
+    """Student's t quantile at 0.975 (Cornish–Fisher expansion; within 1e-3 for df >= 10)."""
+    z = 1.959963984540054
+    return z + (z**3 + z) / (4 * df) + (5 * z**5 + 16 * z**3 + 3 * z) / (96 * df**2)
+
+
+def interval(values):
+    n = len(values)
+    mean = statistics.fmean(values)
+    half = t_975(n - 1) * statistics.stdev(values) / math.sqrt(n) if n > 1 else float("nan")
+    return 100 * mean, 100 * half
+
+
+def set_of(problem, name):
+    """Whether a problem belongs to the table's row: its set, or for the city rows its city."""
+    if name.startswith("city-crop ("):
+        city = name[len("city-crop ("):-1]
+        return problem["set"] == "city-crop" and f"/{city}/" in problem["problem"]
+    return problem["set"] == name
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("files", nargs="+", type=Path)
+    ap.add_argument("--model", action="append", required=True)
+    ap.add_argument("--against", default=None)
+    args = ap.parse_args()
+    if len(args.model) != len(args.files):
+        sys.exit(f"{len(args.files)} files and {len(args.model)} --model: give one per file")
+    runs = []
+    for path, model in zip(args.files, args.model):
+        d = json.loads(path.read_text())
+        if model not in d["models"]:
+            sys.exit(f"{path}: no model {model}; it has {', '.join(d['models'])}")
+        runs.append((path, d, d["models"].index(model)))
+    last_path, last, last_k = runs[-1]
+    against = None
+    if args.against:
+        if args.against not in last["models"]:
+            sys.exit(f"{last_path}: no model {args.against}")
+        against = last["models"].index(args.against)
+    rows = [s["set"] for s in last["sets"]]
+    samples = ", ".join(f"`{p}` (seeds {d['first_seed']}–{d['first_seed'] + d['maps_per_set'] - 1}, {d['seeds']} seeds a problem)" for p, d, _ in runs)
+    print("# Held-out samples pooled\n")
+    print(f"Regenerate: `python3 scripts/pool_gap.py {' '.join(str(f) for f in args.files)} "
+          + " ".join(f"--model {m}" for m in args.model)
+          + (f" --against {args.against}" if args.against else "") + "`\n")
+    print(f"Convex-Neural RRT* under the paper profile, with the model's waypoint region against the LTA* label, on {samples}. "
+          "The pooled gap is the mean over every problem of both samples; waypoint recall the share of all their LTA* waypoints the region covers.")
+    if against is not None:
+        print(f"The last column pairs `{args.against}` with `{args.model[-1]}` on the problems and seeds of `{last_path}` alone: "
+              "the mean over the problems of the difference of their successes, ± its 95 % interval.")
+    print()
+    head = "| set | problems | waypoint recall | paper gap (points) | ± (95 %) |"
+    rule = "|---|---|---|---|---|"
+    if against is not None:
+        head += " the other model − this one (points) | ± (95 %) |"
+        rule += "---|---|"
+    print(head)
+    print(rule)
+    for name in rows:
+        problems = [(p, k) for _, d, k in runs for p in d["problems"] if set_of(p, name)]
+        if not problems:
+            continue
+        gaps = [(p["models"][k]["successes"] - p["label_successes"]) / p["seeds"] for p, k in problems]
+        covered = sum(p["models"][k]["covered"] for p, k in problems)
+        waypoints = sum(p["waypoints"] for p, _ in problems)
+        gap, half = interval(gaps)
+        line = f"| {name} | {len(problems)} | {covered / waypoints:.3f} | {gap:+.1f} | {half:.1f} |"
+        if against is not None:
+            diff = [(p["models"][against]["successes"] - p["models"][last_k]["successes"]) / p["seeds"]
+                    for p in last["problems"] if set_of(p, name)]
+            d, h = interval(diff)
+            line += f" {d:+.1f} | {h:.1f} |"
+        print(line)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,90 @@
+"""How narrow each walk's band is on city crops: for the 4-, 8- (octile) and 16-connected
+walks, the convex corners whose detour is no more than the largest of the query's LTA*
+waypoints', and the share of waypoints at zero detour. docs/decisions.md ("The octile walk
+channel") quotes what it prints.
+
+    .venv/bin/python scripts/walk_band_probe.py [QUERIES]      (default 30; about 5 minutes)
+
+Crops of 224 x 224 from Boston_0_256 and Paris_0_256 in turn (the held-out cities) at offsets
+from numpy's generator seeded 97001 (used nowhere else), margin 2, one query each between two
+random free cells at least 100 apart that LTA* joins. The walks are searched here in Python,
+independently of cnrrt's own: Dijkstra with float costs 1, sqrt(2) and sqrt(5), a move
+allowed when every cell of its bounding box is free (for the octile walk: both cells beside
+a diagonal, the rule of cnrrt_grid::grid_octile_field).
+"""
+import heapq
+import math
+import sys
+
+import numpy as np
+import cnrrt
+
+
+def walk_costs(free, source, moves):
+    """Least walk cost from `source` ((x, y)) to every cell over `moves` ((dx, dy) pairs)."""
+    h, w = free.shape
+    d = np.full((h, w), np.inf)
+    d[source[1], source[0]] = 0.0
+    queue = [(0.0, source[0], source[1])]
+    while queue:
+        k, x, y = heapq.heappop(queue)
+        if k > d[y, x]:
+            continue
+        for dx, dy in moves:
+            u, v = x + dx, y + dy
+            if not (0 <= u < w and 0 <= v < h):
+                continue
+            if not free[min(y, v):max(y, v) + 1, min(x, u):max(x, u) + 1].all():
+                continue
+            c = k + math.hypot(dx, dy)
+            if c < d[v, u]:
+                d[v, u] = c
+                heapq.heappush(queue, (c, u, v))
+    return d
+
+
+STRAIGHT = [(1, 0), (-1, 0), (0, 1), (0, -1)]
+OCTILE = STRAIGHT + [(1, 1), (1, -1), (-1, 1), (-1, -1)]
+SIXTEEN = [(dx, dy) for dx in range(-2, 3) for dy in range(-2, 3)
+           if (dx, dy) != (0, 0) and math.gcd(abs(dx), abs(dy)) == 1]
+WALKS = [("4-connected", STRAIGHT), ("8-connected (octile)", OCTILE), ("16-connected", SIXTEEN)]
+
+
+def main():
+    queries = int(sys.argv[1]) if len(sys.argv) > 1 else 30
+    rng = np.random.default_rng(97001)
+    cities = [cnrrt.load_map(f"fixtures/movingai/{c}_0_256.map") for c in ("Boston", "Paris")]
+    rows = {name: [] for name, _ in WALKS}
+    done = 0
+    while done < queries:
+        city = cities[done % 2]
+        r0, c0 = rng.integers(0, city.shape[0] - 224 + 1, 2)
+        m = cnrrt.Map(city[r0:r0 + 224, c0:c0 + 224], 2.0)
+        free = ~m.planning
+        ys, xs = np.nonzero(free)
+        i, j = rng.integers(0, len(xs), 2)
+        s, g = (int(xs[i]), int(ys[i])), (int(xs[j]), int(ys[j]))
+        if math.dist(s, g) < 100:
+            continue
+        labels = m.lta_star(s, g)
+        if not labels.success or len(labels.waypoints) == 0:
+            continue
+        done += 1
+        cx, cy = m.corners[:, 0], m.corners[:, 1]
+        wp = np.rint(labels.waypoints).astype(int)
+        for name, moves in WALKS:
+            through = walk_costs(free, s, moves) + walk_costs(free, g, moves)
+            detour = through - through[g[1], g[0]]
+            detour[np.abs(detour) < 1e-6] = 0.0
+            at_corners, at_waypoints = detour[cy, cx], detour[wp[:, 1], wp[:, 0]]
+            rows[name].append((int((at_corners <= at_waypoints.max()).sum()), float(np.mean(at_waypoints == 0))))
+    print(f"{queries} queries on city crops; convex corners per crop: {len(cx)} in the last")
+    print("| walk | corners within the detour that covers every waypoint (median) | waypoints at zero detour |")
+    print("|---|---|---|")
+    for name, r in rows.items():
+        r = np.array(r)
+        print(f"| {name} | {np.median(r[:, 0]):.0f} | {r[:, 1].mean():.2f} |")
+
+
+if __name__ == "__main__":
+    main()
