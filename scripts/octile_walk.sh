@@ -6,7 +6,7 @@
 # upwards; for the report), and the fifth model's gap pooled over that sample and the one of
 # docs/results/gap-wide/:
 #   scripts/octile_walk.sh
-# About 40 minutes on 2 cores, one run at a time. The control, the same six epochs without
+# About 50 minutes on 2 cores, one run at a time. The control, the same six epochs without
 # the channel, is stop 28's `epochs-30` run (the same seed, data and schedule; its history is
 # docs/results/gap-wide/candidates/epochs-30.json). The fifth model comes from git history
 # (commit 4a5f97a), so the script reruns the same experiment after the shipped model changes.
@@ -34,3 +34,13 @@ target/release/cnrrt-bench gap --models $models --maps 200 --seeds 20 --first-se
 python3 scripts/pool_gap.py docs/results/gap-wide/gap.json docs/results/octile-walk/gap.json \
     --model fixtures/models/guidance.onnx --model $fifth/guidance.onnx \
     --against $out/guidance.onnx > docs/results/octile-walk/pooled.md
+# The fifth model's region gated by the octile walk (cleared below byte 128 and 200, chosen on
+# a probe of city crops from seed 97 501), paired with the ungated run on the same sample.
+for gate in 128 200; do
+    target/release/cnrrt-bench gap --models $fifth/guidance.onnx --maps 200 --seeds 20 \
+        --first-seed 93000 --octile-gate $gate --made-by scripts/octile_walk.sh \
+        --out docs/results/octile-walk/gate-$gate
+    python3 scripts/pool_gap.py docs/results/octile-walk/gap.json --model $fifth/guidance.onnx \
+        --against docs/results/octile-walk/gate-$gate/gap.json:$fifth/guidance.onnx \
+        > docs/results/octile-walk/gate-$gate/paired.md
+done

@@ -7,7 +7,8 @@ models paired on one sample: reads the gap.json files that `cnrrt-bench gap` wri
 
 Each `--model` names the model's column in the file of the same position (the same network
 may sit under different paths); `--against` names a model of the last file, compared with
-that file's `--model` problem by problem. The gap and its interval are computed as the
+that file's `--model` problem by problem, or `FILE:MODEL`, a model of another run of the same
+sample (the same problems and seeds), paired by problem. The gap and its interval are computed as the
 benchmark computes them: the mean over the problems of each problem's mean paired difference,
 ± the half-width of its 95 % interval with the problem as the unit (Student's t).
 """
@@ -57,19 +58,26 @@ def main():
     last_path, last, last_k = runs[-1]
     against = None
     if args.against:
-        if args.against not in last["models"]:
-            sys.exit(f"{last_path}: no model {args.against}")
-        against = last["models"].index(args.against)
+        # FILE:MODEL (another run of the same sample) or MODEL (a column of the last file).
+        other_path, _, other_model = args.against.rpartition(":")
+        other = json.loads(Path(other_path).read_text()) if other_path else last
+        if other_model not in other["models"]:
+            sys.exit(f"{other_path or last_path}: no model {other_model}")
+        k = other["models"].index(other_model)
+        by_name = {p["problem"]: p for p in other["problems"]}
+        if set(by_name) != {p["problem"] for p in last["problems"]} or other["seeds"] != last["seeds"]:
+            sys.exit(f"{other_path}: not a run of the same problems and seeds as {last_path}")
+        against = (by_name, k)
     rows = [s["set"] for s in last["sets"]]
     samples = ", ".join(f"`{p}` (seeds {d['first_seed']}–{d['first_seed'] + d['maps_per_set'] - 1}, {d['seeds']} seeds a problem)" for p, d, _ in runs)
-    print("# Held-out samples pooled\n")
+    print("# Held-out samples pooled\n" if len(runs) > 1 else "# One held-out sample, two runs paired\n")
     print(f"Regenerate: `python3 scripts/pool_gap.py {' '.join(str(f) for f in args.files)} "
           + " ".join(f"--model {m}" for m in args.model)
           + (f" --against {args.against}" if args.against else "") + "`\n")
     print(f"Convex-Neural RRT* under the paper profile, with the model's waypoint region against the LTA* label, on {samples}. "
           "The pooled gap is the mean over every problem of both samples; waypoint recall the share of all their LTA* waypoints the region covers.")
     if against is not None:
-        print(f"The last column pairs `{args.against}` with `{args.model[-1]}` on the problems and seeds of `{last_path}` alone: "
+        print(f"The last columns pair `{args.against}` with `{args.model[-1]}` on the problems and seeds of `{last_path}` alone: "
               "the mean over the problems of the difference of their successes, ± its 95 % interval.")
     print()
     head = "| set | problems | waypoint recall | paper gap (points) | ± (95 %) |"
@@ -89,7 +97,8 @@ def main():
         gap, half = interval(gaps)
         line = f"| {name} | {len(problems)} | {covered / waypoints:.3f} | {gap:+.1f} | {half:.1f} |"
         if against is not None:
-            diff = [(p["models"][against]["successes"] - p["models"][last_k]["successes"]) / p["seeds"]
+            by_name, k = against
+            diff = [(by_name[p["problem"]]["models"][k]["successes"] - p["models"][last_k]["successes"]) / p["seeds"]
                     for p in last["problems"] if set_of(p, name)]
             d, h = interval(diff)
             line += f" {d:+.1f} | {h:.1f} |"

@@ -191,6 +191,7 @@ pub struct Predictor {
     any_size: bool,
     channels: usize,
     policy: FramePolicy,
+    octile_gate: u8,
     name: String,
     load_time: Duration,
 }
@@ -228,6 +229,7 @@ impl Predictor {
             any_size,
             channels,
             policy: FramePolicy::default(),
+            octile_gate: 0,
             name,
             load_time: Duration::ZERO,
         };
@@ -253,6 +255,36 @@ impl Predictor {
     /// ```
     pub fn with_frame_policy(self, policy: FramePolicy) -> Self {
         Self { policy, ..self }
+    }
+
+    /// The same model with its waypoint region gated by the octile walk: the waypoint
+    /// probability is 0 wherever the query's octile walk channel
+    /// ([`cnrrt_dataset::octile_walk_channel`]) is below `min_byte`, so corners far off every
+    /// cheap 8-connected route are not predicted. 0, the default, gates nothing; 128 drops
+    /// the cells a walk through must detour by more than 16 steps. The path region is not
+    /// gated. An experiment's option (docs/decisions.md, "The octile walk channel"): the
+    /// channel costs about 3 ms at 224².
+    ///
+    /// ```no_run
+    /// use cnrrt_core::Point;
+    /// use cnrrt_grid::OccupancyGrid;
+    /// use cnrrt_predict::{MaskKind, Predictor};
+    /// let gated = Predictor::load("fixtures/models/guidance.onnx")?.with_octile_gate(128);
+    /// let grid = OccupancyGrid::new(224, 224)?;
+    /// let p = gated.predict(&grid, &Point::new(10.0, 10.0), &Point::new(200.0, 10.0))?;
+    /// assert_eq!(p.probabilities(MaskKind::Waypoint)[200 * 224 + 10], 0.0); // far off the route
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    pub fn with_octile_gate(self, min_byte: u8) -> Self {
+        Self {
+            octile_gate: min_byte,
+            ..self
+        }
+    }
+
+    /// The octile walk byte below which the waypoint region is cleared (0: no gate).
+    pub fn octile_gate(&self) -> u8 {
+        self.octile_gate
     }
 
     /// The policy that frames maps larger than 224 (squash for a fixed-size model).
@@ -349,19 +381,27 @@ impl Predictor {
             let pooled = frame.to_frame_max(channel);
             input.extend(pooled.into_iter().map(|q| f32::from(q) / 255.0));
         }
-        if self.channels == OCTILE_INPUT_CHANNELS {
+        let octile = (self.channels == OCTILE_INPUT_CHANNELS || self.octile_gate > 0)
+            .then(|| cnrrt_dataset::octile_walk_channel(grid, start, goal));
+        if let (true, Some(octile)) = (self.channels == OCTILE_INPUT_CHANNELS, &octile) {
             // Likewise `encode_input_with_octile_walk` on a 224 map.
-            let octile = cnrrt_dataset::octile_walk_channel(grid, start, goal);
-            let pooled = frame.to_frame_max(&octile);
+            let pooled = frame.to_frame_max(octile);
             input.extend(pooled.into_iter().map(|q| f32::from(q) / 255.0));
         }
         let (fw, fh) = (frame.frame_width(), frame.frame_height());
         let output = self.run_frame(&input, fw, fh)?;
         let side = fw * fh;
-        let channels = [
+        let mut channels = [
             frame.to_map(&output[..side]),
             frame.to_map(&output[side..2 * side]),
         ];
+        if let (true, Some(octile)) = (self.octile_gate > 0, &octile) {
+            for (p, &q) in channels[0].iter_mut().zip(octile) {
+                if q < self.octile_gate {
+                    *p = 0.0;
+                }
+            }
+        }
         Ok(Prediction {
             width: grid.width(),
             height: grid.height(),

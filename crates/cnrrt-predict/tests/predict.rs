@@ -528,3 +528,44 @@ fn a_five_channel_model_reads_both_walks_of_the_planning_grid() {
         &pooled(cnrrt_dataset::walk_channel(&big, &s, &g))[..]
     );
 }
+
+/// The octile gate clears the waypoint region where the octile walk byte is below the gate,
+/// leaves it elsewhere and leaves the path region alone (here the model's waypoint output is
+/// the octile walk itself and its path output the 4-connected walk).
+#[test]
+fn the_octile_gate_clears_the_waypoint_region_off_the_cheap_walks() {
+    let p = Predictor::load(test_model("octile_selector.onnx")).unwrap();
+    assert_eq!(p.octile_gate(), 0);
+    let grid = OccupancyGrid::from_fn(224, 224, |r, c| (80..120).contains(&r) && c > 40).unwrap();
+    let (s, g) = (Point::new(20.0, 30.0), Point::new(200.0, 190.0));
+    let plain = p.predict(&grid, &s, &g).unwrap();
+    let octile = cnrrt_dataset::octile_walk_channel(&grid, &s, &g);
+    for gate in [1u8, 128, 255] {
+        let gated = p
+            .clone()
+            .with_octile_gate(gate)
+            .predict(&grid, &s, &g)
+            .unwrap();
+        assert_eq!(
+            gated.probabilities(MaskKind::Path),
+            plain.probabilities(MaskKind::Path)
+        );
+        let (mut cleared, mut kept) = (0, 0);
+        for ((&got, &was), &q) in (gated.probabilities(MaskKind::Waypoint).iter())
+            .zip(plain.probabilities(MaskKind::Waypoint))
+            .zip(&octile)
+        {
+            if q < gate {
+                assert_eq!(got, 0.0);
+                cleared += usize::from(was > 0.0);
+            } else {
+                assert_eq!(got, was);
+                kept += 1;
+            }
+        }
+        assert!(
+            kept > 0 && (gate == 1 || cleared > 0),
+            "gate {gate}: {kept} kept, {cleared} cleared"
+        );
+    }
+}

@@ -44,6 +44,11 @@ pub struct GapArgs {
     /// The seed of each set's first map (the sample must not meet a seed used elsewhere).
     #[arg(long, default_value_t = FIRST_SEED)]
     pub first_seed: u64,
+    /// Gate every model's waypoint region by the octile walk: clear it where the query's
+    /// octile walk byte is below this (`cnrrt_predict::Predictor::with_octile_gate`; 0: no
+    /// gate).
+    #[arg(long, default_value_t = 0)]
+    pub octile_gate: u8,
     /// The script that makes the models and runs this, named beside the command in the
     /// output.
     #[arg(long)]
@@ -153,7 +158,7 @@ pub fn gap(args: GapArgs) -> Result<(), Failure> {
     let results: Vec<ReliabilityResult> = (args.models.iter())
         .map(|path| {
             Ok(with_city_sets(run(
-                &Predictor::load(path)?,
+                &Predictor::load(path)?.with_octile_gate(args.octile_gate),
                 MaskSource::Model,
             )?))
         })
@@ -176,6 +181,9 @@ pub fn gap(args: GapArgs) -> Result<(), Failure> {
         args.seeds,
         args.first_seed,
     );
+    if args.octile_gate > 0 {
+        command.push_str(&format!(" --octile-gate {}", args.octile_gate));
+    }
     if let Some(script) = &args.made_by {
         command.push_str(&format!(" --made-by {script}"));
     }
@@ -192,8 +200,16 @@ pub fn gap(args: GapArgs) -> Result<(), Failure> {
     )?;
     writeln!(
         md,
-        "Convex-Neural RRT* under the paper profile with `{}`'s waypoint region and with the LTA* label as the region, on {} maps per fixture density and per family drawn from seeds {}–{} (no training set, tuning collection or committed file uses them), margin 2; the city crops are cut from the evaluation cities, Boston and Paris, in turn, and each city also has a row of its own. {} seeds per problem; each model run is paired with the label run of the same problem and seed. The gap is the mean over the problems of each problem's mean paired difference, ± the half-width of its 95 % interval with the problem as the unit (Student's t), as in `guidance.md`'s per-set table. Waypoint recall: the share of LTA* intermediate waypoints inside the model's waypoint region at threshold 0.5. The last two columns split each set's problems by whether the model's region covers every LTA* waypoint: the gap of the first group is the cost of the region's extra corners (and the wider hull they span), the second's that of a missed waypoint too; each is the mean over its problems, as the gap.\n",
+        "Convex-Neural RRT* under the paper profile with `{}`'s waypoint region{} and with the LTA* label as the region, on {} maps per fixture density and per family drawn from seeds {}–{} (no training set, tuning collection or committed file uses them), margin 2; the city crops are cut from the evaluation cities, Boston and Paris, in turn, and each city also has a row of its own. {} seeds per problem; each model run is paired with the label run of the same problem and seed. The gap is the mean over the problems of each problem's mean paired difference, ± the half-width of its 95 % interval with the problem as the unit (Student's t), as in `guidance.md`'s per-set table. Waypoint recall: the share of LTA* intermediate waypoints inside the model's waypoint region at threshold 0.5. The last two columns split each set's problems by whether the model's region covers every LTA* waypoint: the gap of the first group is the cost of the region's extra corners (and the wider hull they span), the second's that of a missed waypoint too; each is the mean over its problems, as the gap.\n",
         models[0],
+        if args.octile_gate > 0 {
+            format!(
+                " (every model's region gated by the octile walk: cleared where its byte is below {})",
+                args.octile_gate
+            )
+        } else {
+            String::new()
+        },
         args.maps,
         args.first_seed,
         args.first_seed + args.maps as u64 - 1,
@@ -293,6 +309,7 @@ pub fn gap(args: GapArgs) -> Result<(), Failure> {
         "maps_per_set": args.maps,
         "seeds": args.seeds,
         "first_seed": args.first_seed,
+        "octile_gate": args.octile_gate,
         "sets": rows,
         "problems": per_problem(&problems, &results, &label, args.seeds),
     });

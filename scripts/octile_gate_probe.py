@@ -1,0 +1,60 @@
+"""What gating the shipped model's waypoint region by a walk channel would cut on city crops:
+predicted corners, and LTA* waypoints lost, below each walk byte, for the 4-connected and the
+octile walk. docs/decisions.md ("The octile walk channel") quotes what it prints; the gates of
+`cnrrt-bench gap --octile-gate` were chosen from it.
+
+    .venv/bin/python scripts/octile_gate_probe.py      (about 30 s)
+
+Crops of 224 x 224 from Boston_0_256 and Paris_0_256 in turn at offsets from numpy's generator
+seeded 97501 (used nowhere else), margin 2, one query each between two random free cells at
+least 100 apart that LTA* joins; the region of Convex-Neural RRT* in the paper profile, seed 0.
+"""
+import math
+
+import numpy as np
+import cnrrt
+
+GATES = (255, 200, 128, 64)
+
+
+def main():
+    rng = np.random.default_rng(97501)
+    cities = [cnrrt.load_map(f"fixtures/movingai/{c}_0_256.map") for c in ("Boston", "Paris")]
+    model = cnrrt.Model()
+    predicted = in_label = waypoints = 0
+    cut = {(walk, gate): [0, 0] for walk in ("4-connected", "octile") for gate in GATES}
+    queries = 0
+    while queries < 40:
+        city = cities[queries % 2]
+        r0, c0 = rng.integers(0, city.shape[0] - 224 + 1, 2)
+        m = cnrrt.Map(city[r0:r0 + 224, c0:c0 + 224], 2.0)
+        ys, xs = np.nonzero(~m.planning)
+        i, j = rng.integers(0, len(xs), 2)
+        s, g = (int(xs[i]), int(ys[i])), (int(xs[j]), int(ys[j]))
+        if math.dist(s, g) < 100:
+            continue
+        labels = m.lta_star(s, g)
+        if not labels.success or len(labels.waypoints) == 0:
+            continue
+        queries += 1
+        region = m.plan(s, g, "convex-neural-rrt-star", 0, profile="paper", model=model).region
+        x = m.encode(s, g, octile=True)
+        walks = {"4-connected": np.rint(x[3] * 255), "octile": np.rint(x[4] * 255)}
+        cx, cy = m.corners[:, 0], m.corners[:, 1]
+        inside = region[cy, cx]
+        wp = np.rint(labels.waypoints).astype(int)
+        predicted += int(inside.sum())
+        in_label += int(labels.waypoint_mask[cy, cx].astype(bool).sum())
+        waypoints += len(wp)
+        for (walk, gate), counts in cut.items():
+            counts[0] += int((inside & (walks[walk][cy, cx] < gate)).sum())
+            counts[1] += int((walks[walk][wp[:, 1], wp[:, 0]] < gate).sum())
+    print(f"{queries} city-crop queries: {predicted} predicted corners, {in_label} corners in the label's region, {waypoints} LTA* waypoints")
+    print("| walk | gate (byte below) | predicted corners cut | waypoints lost |")
+    print("|---|---|---|---|")
+    for (walk, gate), (c, lost) in cut.items():
+        print(f"| {walk} | {gate} | {c} | {lost} |")
+
+
+if __name__ == "__main__":
+    main()
