@@ -1,9 +1,10 @@
 """What gating the shipped model's waypoint region by a walk channel would cut on city crops:
-predicted corners, and LTA* waypoints lost, below each walk byte, for the 4-connected and the
-octile walk. docs/decisions.md ("The octile walk channel") quotes what it prints; the gates of
-`cnrrt-bench gap --octile-gate` were chosen from it.
+predicted corners, and covered LTA* waypoints lost, below each walk byte, for the 4-connected
+and the octile walk. docs/decisions.md ("Gating the region by the octile walk") quotes what
+it prints; the gates of `cnrrt-bench gap --octile-gate` were chosen from it.
 
-    .venv/bin/python scripts/octile_gate_probe.py      (about 30 s)
+    .venv/bin/python scripts/octile_gate_probe.py > docs/results/octile-walk/gate-probe.md
+                                                        (about 30 s)
 
 Crops of 224 x 224 from Boston_0_256 and Paris_0_256 in turn at offsets from numpy's generator
 seeded 97501 (used nowhere else), margin 2, one query each between two random free cells at
@@ -21,7 +22,7 @@ def main():
     rng = np.random.default_rng(97501)
     cities = [cnrrt.load_map(f"fixtures/movingai/{c}_0_256.map") for c in ("Boston", "Paris")]
     model = cnrrt.Model()
-    predicted = in_label = waypoints = 0
+    predicted = in_label = waypoints = covered = 0
     cut = {(walk, gate): [0, 0] for walk in ("4-connected", "octile") for gate in GATES}
     queries = 0
     while queries < 40:
@@ -43,14 +44,20 @@ def main():
         cx, cy = m.corners[:, 0], m.corners[:, 1]
         inside = region[cy, cx]
         wp = np.rint(labels.waypoints).astype(int)
+        covered_wp = region[wp[:, 1], wp[:, 0]]
+        covered += int(covered_wp.sum())
         predicted += int(inside.sum())
         in_label += int(labels.waypoint_mask[cy, cx].astype(bool).sum())
         waypoints += len(wp)
         for (walk, gate), counts in cut.items():
             counts[0] += int((inside & (walks[walk][cy, cx] < gate)).sum())
-            counts[1] += int((walks[walk][wp[:, 1], wp[:, 0]] < gate).sum())
-    print(f"{queries} city-crop queries: {predicted} predicted corners, {in_label} corners in the label's region, {waypoints} LTA* waypoints")
-    print("| walk | gate (byte below) | predicted corners cut | waypoints lost |")
+            counts[1] += int((covered_wp & (walks[walk][wp[:, 1], wp[:, 0]] < gate)).sum())
+    print("# Gating the waypoint region by a walk channel, on city crops\n")
+    print("Regenerate: `.venv/bin/python scripts/octile_gate_probe.py` (the script's docstring says what it measures).\n")
+    print(f"{queries} queries on 224 x 224 crops of Boston_0_256 and Paris_0_256 (numpy seed 97501): {predicted} corners in the shipped model's region, "
+          f"{in_label} in the label's, {waypoints} LTA* waypoints of which the region covers {covered}. A gate clears the region where the walk's byte is below it; "
+          "it cuts the predicted corners there and loses the covered waypoints there.\n")
+    print("| walk | gate (byte below) | predicted corners cut | covered waypoints lost |")
     print("|---|---|---|---|")
     for (walk, gate), (c, lost) in cut.items():
         print(f"| {walk} | {gate} | {c} | {lost} |")

@@ -6,10 +6,13 @@
 # upwards; for the report), and the fifth model's gap pooled over that sample and the one of
 # docs/results/gap-wide/:
 #   scripts/octile_walk.sh
-# About 50 minutes on 2 cores, one run at a time. The control, the same six epochs without
-# the channel, is stop 28's `epochs-30` run (the same seed, data and schedule; its history is
-# docs/results/gap-wide/candidates/epochs-30.json). The fifth model comes from git history
-# (commit 4a5f97a), so the script reruns the same experiment after the shipped model changes.
+# About 50 minutes on 2 cores, one run at a time. The control is stop 28's `epochs-30` run:
+# epochs 27–30 of the same seed, data and learning rate without the channel (four of these
+# six epochs; its history is docs/results/gap-wide/candidates/epochs-30.json). The fifth
+# model comes from git history (commit 4a5f97a), so the script reruns the same experiment
+# after the shipped model changes. The committed candidate card records `--resume
+# fixtures/models/checkpoint.pt`, the same file as the fifth model's checkpoint when it was
+# trained; a rerun records the path below instead.
 set -euo pipefail
 py=${PY:-.venv/bin/python} # PY: a Python with training/requirements.lock installed
 cargo build --release -p cnrrt-bench -p cnrrt-cli

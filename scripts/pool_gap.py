@@ -17,20 +17,32 @@ import json
 import math
 import statistics
 import sys
+from decimal import ROUND_HALF_UP, Decimal
+from fractions import Fraction
 from pathlib import Path
 
 
 def t_975(df: int) -> float:
-    """Student's t quantile at 0.975 (Cornish–Fisher expansion; within 1e-3 for df >= 10)."""
+    """Student's t quantile at 0.975 (Cornish–Fisher expansion; within 1e-3 for df >= 30, and
+    every set here has at least 100 problems)."""
     z = 1.959963984540054
     return z + (z**3 + z) / (4 * df) + (5 * z**5 + 16 * z**3 + 3 * z) / (96 * df**2)
 
 
 def interval(values):
+    """The mean of `values` (Fractions) in points, exactly, and the 95 % half-width."""
     n = len(values)
-    mean = statistics.fmean(values)
-    half = t_975(n - 1) * statistics.stdev(values) / math.sqrt(n) if n > 1 else float("nan")
-    return 100 * mean, 100 * half
+    mean = sum(values, Fraction(0)) / n * 100
+    floats = [float(v) for v in values]
+    half = t_975(n - 1) * statistics.stdev(floats) / math.sqrt(n) if n > 1 else float("nan")
+    return mean, 100 * half
+
+
+def points(x: Fraction) -> str:
+    """A signed figure to one decimal, halves away from zero (the exact mean, so a gap of
+    exactly -4.55 points reads -4.6 here as in the benchmark's tables)."""
+    d = (Decimal(x.numerator) / Decimal(x.denominator)).quantize(Decimal("0.1"), ROUND_HALF_UP)
+    return f"{d:+}"
 
 
 def set_of(problem, name):
@@ -75,7 +87,8 @@ def main():
           + " ".join(f"--model {m}" for m in args.model)
           + (f" --against {args.against}" if args.against else "") + "`\n")
     print(f"Convex-Neural RRT* under the paper profile, with the model's waypoint region against the LTA* label, on {samples}. "
-          "The pooled gap is the mean over every problem of both samples; waypoint recall the share of all their LTA* waypoints the region covers.")
+          + ("The pooled gap is the mean over every problem of the samples; waypoint recall the share of all their LTA* waypoints the region covers."
+             if len(runs) > 1 else "The gap is the mean over its problems; waypoint recall the share of its LTA* waypoints the region covers."))
     if against is not None:
         print(f"The last columns pair `{args.against}` with `{args.model[-1]}` on the problems and seeds of `{last_path}` alone: "
               "the mean over the problems of the difference of their successes, ± its 95 % interval.")
@@ -91,17 +104,17 @@ def main():
         problems = [(p, k) for _, d, k in runs for p in d["problems"] if set_of(p, name)]
         if not problems:
             continue
-        gaps = [(p["models"][k]["successes"] - p["label_successes"]) / p["seeds"] for p, k in problems]
+        gaps = [Fraction(p["models"][k]["successes"] - p["label_successes"], p["seeds"]) for p, k in problems]
         covered = sum(p["models"][k]["covered"] for p, k in problems)
         waypoints = sum(p["waypoints"] for p, _ in problems)
         gap, half = interval(gaps)
-        line = f"| {name} | {len(problems)} | {covered / waypoints:.3f} | {gap:+.1f} | {half:.1f} |"
+        line = f"| {name} | {len(problems)} | {covered / waypoints:.3f} | {points(gap)} | {half:.1f} |"
         if against is not None:
             by_name, k = against
-            diff = [(by_name[p["problem"]]["models"][k]["successes"] - p["models"][last_k]["successes"]) / p["seeds"]
+            diff = [Fraction(by_name[p["problem"]]["models"][k]["successes"] - p["models"][last_k]["successes"], p["seeds"])
                     for p in last["problems"] if set_of(p, name)]
             d, h = interval(diff)
-            line += f" {d:+.1f} | {h:.1f} |"
+            line += f" {points(d)} | {h:.1f} |"
         print(line)
 
 

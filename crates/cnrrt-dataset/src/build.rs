@@ -415,8 +415,8 @@ pub fn write(data: &Dataset, dir: &Path) -> Result<(), DatasetError> {
             "paths": "paths.npy uint8 (samples, H, ceil(W/8)): packbits of the path mask (radius 3)",
             "waypoint_cells": "waypoint_cells.npy int32 (waypoints, 3): sample, x, y of every LTA* intermediate waypoint",
             "encoding_check": "encoding_check.npy float32 (2, 3, H, W): the Rust encoding of samples 0 and 1",
-            "walks": "walks.npy uint8 (samples, H, W): the walk channel (255 on the shortest 4-connected walks, 0 off them), the fourth input channel of walk-encoded models",
-            "octile_walks": "octile_walks.npy uint8 (samples, H, W): the octile walk channel (255 on the cheapest 8-connected walks, 0 off them), the fifth input channel of octile-walk models",
+            "walks": "walks.npy uint8 (samples, H, W): the walk channel (255 on the shortest 4-connected walks, falling with the detour, 0 where no walk reaches), the fourth input channel of walk-encoded models",
+            "octile_walks": "octile_walks.npy uint8 (samples, H, W): the octile walk channel (255 on the cheapest 8-connected walks, falling with the detour, 0 where no walk reaches), the fifth input channel of octile-walk models",
         }),
         splits: serde_json::json!({
             "train": split_of(Split::Train),

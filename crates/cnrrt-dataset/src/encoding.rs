@@ -112,7 +112,7 @@ pub fn walk_channel_and_steps(
 /// cells, in straight steps (the cost / [`OCTILE_STRAIGHT`]), and its byte is
 /// `round(255 · WALK_SCALE / (WALK_SCALE + e))`, as in the 4-connected channel. That one
 /// ties every staircase through a street grid; this one keeps 255 for a narrower band round
-/// the diagonal, nearer the Euclidean path (docs/model.md). Unreached cells are 0.
+/// the diagonal, nearer the Euclidean path (docs/dataset.md). Unreached cells are 0.
 ///
 /// ```
 /// use cnrrt_core::Point;
@@ -163,7 +163,8 @@ fn detour_channel(
     }
     let (channel, best) = if overflow {
         // Two 4-connected counts always fit; two octile costs may not, on a map of millions
-        // of cells whose one shortest walk covers most of them. Then in 64 bits.
+        // of cells whose one cheapest walk covers most of them. Then in 64 bits (a single
+        // octile cost past 32 bits is clamped by grid_octile_field).
         let from_start = field(grid, s);
         let wide: Vec<Option<u64>> = (0..n)
             .map(|i| {

@@ -353,9 +353,10 @@ fn octile_walk_by_definition(g: &OccupancyGrid, s: (usize, usize), t: (usize, us
 
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(150))]
-    /// Against its definition, the same from either end, 255 on the endpoints of a joined
-    /// query and only on cells the 4-connected channel also gives 255 or less, 0 where that
-    /// one is 0 (the same cells are reached), and in the five-channel encoding after the four.
+    /// Against its definition (the byte formula over `grid_octile_field`, which cnrrt-grid
+    /// checks against a relaxation by the segment rule), the same from either end, 255 on the
+    /// endpoints of a joined query, 0 exactly where the 4-connected channel is 0 (the same
+    /// cells are reached), and in the five-channel encoding after the four.
     #[test]
     fn octile_walk_channel_follows_its_definition(
         (w, h) in (1usize..14, 1usize..14),

@@ -20,7 +20,9 @@ pub const OCTILE_DIAGONAL: u32 = 99;
 /// ties at the same 4-connected length, while the octile one prefers the diagonal band.
 /// As there, `from` is the walk's first cell even when it is occupied, and outside the map
 /// nothing is reached. Dial's bucket queue over the integer costs: linear time in the cells
-/// and the largest cost.
+/// and the largest cost. Costs are summed in 64 bits; one that 32 bits cannot hold (only on a
+/// map of tens of millions of cells whose cheapest walk runs through most of them, such as a
+/// single row) is returned as `UNREACHED − 1`.
 ///
 /// ```
 /// use cnrrt_grid::{OccupancyGrid, UNREACHED, grid_octile_field, OCTILE_DIAGONAL, OCTILE_STRAIGHT};
@@ -49,7 +51,7 @@ pub fn grid_octile_field(grid: &OccupancyGrid, from: (usize, usize)) -> Vec<u32>
         }
     }
     let start = (from.0 + 1) * pw + from.1 + 1;
-    let mut cost = vec![UNREACHED; free.len()];
+    let mut cost = vec![u64::MAX; free.len()];
     cost[start] = 0;
     // Every step costs less than the number of buckets, so bucket `d % BUCKETS` holds only
     // cells at cost `d` while it is read (stale entries, improved later, are skipped).
@@ -57,10 +59,10 @@ pub fn grid_octile_field(grid: &OccupancyGrid, from: (usize, usize)) -> Vec<u32>
     let mut buckets: Vec<Vec<u32>> = vec![Vec::new(); BUCKETS];
     buckets[0].push(start as u32);
     let mut pending = 1usize;
-    let mut d = 0u32;
+    let mut d = 0u64;
     let straight = [1, pw as isize, -1, -(pw as isize)];
     while pending > 0 {
-        let slot = d as usize % BUCKETS;
+        let slot = (d % BUCKETS as u64) as usize;
         let cells = std::mem::take(&mut buckets[slot]);
         pending -= cells.len();
         for &i in &cells {
@@ -69,10 +71,10 @@ pub fn grid_octile_field(grid: &OccupancyGrid, from: (usize, usize)) -> Vec<u32>
                 continue;
             }
             let mut relax = |j: usize, step: u32, buckets: &mut Vec<Vec<u32>>| {
-                let c = d + step;
+                let c = d + u64::from(step);
                 if c < cost[j] {
                     cost[j] = c;
-                    buckets[c as usize % BUCKETS].push(j as u32);
+                    buckets[(c % BUCKETS as u64) as usize].push(j as u32);
                     pending += 1;
                 }
             };
@@ -100,7 +102,14 @@ pub fn grid_octile_field(grid: &OccupancyGrid, from: (usize, usize)) -> Vec<u32>
     }
     let mut field = Vec::with_capacity(w * h);
     for r in 0..h {
-        field.extend_from_slice(&cost[(r + 1) * pw + 1..(r + 1) * pw + 1 + w]);
+        field.extend(
+            cost[(r + 1) * pw + 1..(r + 1) * pw + 1 + w]
+                .iter()
+                .map(|&c| match c {
+                    u64::MAX => UNREACHED,
+                    c => u32::try_from(c).unwrap_or(UNREACHED - 1).min(UNREACHED - 1),
+                }),
+        );
     }
     field
 }

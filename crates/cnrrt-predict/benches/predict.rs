@@ -65,7 +65,7 @@ fn inference(c: &mut Criterion) {
     c.bench_function("walk_channel_224", |b| {
         b.iter(|| cnrrt_dataset::walk_channel(black_box(&grid), &start, &goal))
     });
-    // The fifth of an octile-walk model: two searches over 8-connected walks (docs/model.md).
+    // The fifth of an octile-walk model: two searches over 8-connected walks (docs/dataset.md).
     c.bench_function("octile_walk_channel_224", |b| {
         b.iter(|| cnrrt_dataset::octile_walk_channel(black_box(&grid), &start, &goal))
     });

@@ -262,8 +262,8 @@ impl Predictor {
     /// ([`cnrrt_dataset::octile_walk_channel`]) is below `min_byte`, so corners far off every
     /// cheap 8-connected route are not predicted. 0, the default, gates nothing; 128 drops
     /// the cells a walk through must detour by more than 16 steps. The path region is not
-    /// gated. An experiment's option (docs/decisions.md, "The octile walk channel"): the
-    /// channel costs about 3 ms at 224².
+    /// gated. An experiment's option (docs/decisions.md, "Gating the region by the octile
+    /// walk"): the channel costs about four times the 4-connected walk.
     ///
     /// ```no_run
     /// use cnrrt_core::Point;
