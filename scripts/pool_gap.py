@@ -39,10 +39,11 @@ def interval(values):
 
 
 def points(x: Fraction) -> str:
-    """A signed figure to one decimal, halves away from zero (the exact mean, so a gap of
-    exactly -4.55 points reads -4.6 here as in the benchmark's tables)."""
+    """A signed figure to one decimal, halves away from zero, from the exact mean (the
+    benchmark rounds its floating-point mean, so an exact tie such as -4.55 may read -4.5 or
+    -4.6 there); zero reads +0.0, as there."""
     d = (Decimal(x.numerator) / Decimal(x.denominator)).quantize(Decimal("0.1"), ROUND_HALF_UP)
-    return f"{d:+}"
+    return "+0.0" if d == 0 else f"{d:+}"
 
 
 def set_of(problem, name):
