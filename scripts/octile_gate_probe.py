@@ -6,38 +6,23 @@ it prints; the gates of `cnrrt-bench gap --octile-gate` were chosen from it.
     .venv/bin/python scripts/octile_gate_probe.py > docs/results/octile-walk/gate-probe.md
                                                         (about 30 s)
 
-Crops of 224 x 224 from Boston_0_256 and Paris_0_256 in turn at offsets from numpy's generator
-seeded 97501 (used nowhere else), margin 2, one query each between two random free cells at
-least 100 apart that LTA* joins; the region of Convex-Neural RRT* in the paper profile, seed 0.
+The queries of scripts/city_queries.py from seed 97501 (used nowhere else); the region of
+Convex-Neural RRT* in the paper profile, seed 0.
 """
-import math
-
 import numpy as np
 import cnrrt
+
+from city_queries import city_crop_queries
 
 GATES = (255, 200, 128, 64)
 
 
 def main():
-    rng = np.random.default_rng(97501)
-    cities = [cnrrt.load_map(f"fixtures/movingai/{c}_0_256.map") for c in ("Boston", "Paris")]
     model = cnrrt.Model()
     predicted = in_label = waypoints = covered = 0
     cut = {(walk, gate): [0, 0] for walk in ("4-connected", "octile") for gate in GATES}
-    queries = 0
-    while queries < 40:
-        city = cities[queries % 2]
-        r0, c0 = rng.integers(0, city.shape[0] - 224 + 1, 2)
-        m = cnrrt.Map(city[r0:r0 + 224, c0:c0 + 224], 2.0)
-        ys, xs = np.nonzero(~m.planning)
-        i, j = rng.integers(0, len(xs), 2)
-        s, g = (int(xs[i]), int(ys[i])), (int(xs[j]), int(ys[j]))
-        if math.dist(s, g) < 100:
-            continue
-        labels = m.lta_star(s, g)
-        if not labels.success or len(labels.waypoints) == 0:
-            continue
-        queries += 1
+    queries = 40
+    for m, s, g, labels in city_crop_queries(97501, queries):
         region = m.plan(s, g, "convex-neural-rrt-star", 0, profile="paper", model=model).region
         x = m.encode(s, g, octile=True)
         walks = {"4-connected": np.rint(x[3] * 255), "octile": np.rint(x[4] * 255)}

@@ -6,9 +6,7 @@ channel") quotes what it prints.
     .venv/bin/python scripts/walk_band_probe.py [QUERIES] > docs/results/octile-walk/band-probe.md
                                                         (default 30; about 5 minutes)
 
-Crops of 224 x 224 from Boston_0_256 and Paris_0_256 in turn (the held-out cities) at offsets
-from numpy's generator seeded 97001 (used nowhere else), margin 2, one query each between two
-random free cells at least 100 apart that LTA* joins. The walks are searched here in Python,
+The queries of scripts/city_queries.py from seed 97001 (used nowhere else). The walks are searched here in Python,
 independently of cnrrt's own: Dijkstra with float costs 1, sqrt(2) and sqrt(5), a move
 allowed when every cell its segment between the cell centres touches is free (the supercover
 rule of docs/conventions.md: both cells beside a diagonal, as cnrrt_grid::grid_octile_field
@@ -19,7 +17,8 @@ import math
 import sys
 
 import numpy as np
-import cnrrt
+
+from city_queries import city_crop_queries
 
 
 def walk_costs(free, source, moves):
@@ -70,24 +69,9 @@ WALKS = [("4-connected", STRAIGHT), ("8-connected (octile)", OCTILE), ("16-conne
 
 def main():
     queries = int(sys.argv[1]) if len(sys.argv) > 1 else 30
-    rng = np.random.default_rng(97001)
-    cities = [cnrrt.load_map(f"fixtures/movingai/{c}_0_256.map") for c in ("Boston", "Paris")]
     rows = {name: [] for name, _ in WALKS}
-    done = 0
-    while done < queries:
-        city = cities[done % 2]
-        r0, c0 = rng.integers(0, city.shape[0] - 224 + 1, 2)
-        m = cnrrt.Map(city[r0:r0 + 224, c0:c0 + 224], 2.0)
+    for m, s, g, labels in city_crop_queries(97001, queries):
         free = ~m.planning
-        ys, xs = np.nonzero(free)
-        i, j = rng.integers(0, len(xs), 2)
-        s, g = (int(xs[i]), int(ys[i])), (int(xs[j]), int(ys[j]))
-        if math.dist(s, g) < 100:
-            continue
-        labels = m.lta_star(s, g)
-        if not labels.success or len(labels.waypoints) == 0:
-            continue
-        done += 1
         cx, cy = m.corners[:, 0], m.corners[:, 1]
         wp = np.rint(labels.waypoints).astype(int)
         for name, moves in WALKS:

@@ -353,26 +353,23 @@ pub fn write(data: &Dataset, dir: &Path) -> Result<(), DatasetError> {
     write_file(&dir.join("waypoint_cells.npy"), |b| {
         npy::write(b, &[corner_rows.len() / 3, 3], &corner_rows)
     })?;
-    // The walk channel of every sample (docs/dataset.md): the fourth input channel of
-    // walk-encoded models, written so that training reads the bytes the predictor makes.
-    let walks: Vec<u8> = data
-        .samples
-        .par_iter()
-        .flat_map_iter(|s| walk_channel(&data.maps[s.map].planning, &s.start, &s.goal))
-        .collect();
-    write_file(&dir.join("walks.npy"), |b| {
-        npy::write(b, &[data.samples.len(), h, w], &walks)
-    })?;
-    drop(walks);
-    // And the octile walk channel, the fifth input channel of octile-walk models.
-    let octile_walks: Vec<u8> = data
-        .samples
-        .par_iter()
-        .flat_map_iter(|s| octile_walk_channel(&data.maps[s.map].planning, &s.start, &s.goal))
-        .collect();
-    write_file(&dir.join("octile_walks.npy"), |b| {
-        npy::write(b, &[data.samples.len(), h, w], &octile_walks)
-    })?;
+    // The walk channels of every sample (docs/dataset.md): the fourth and fifth input
+    // channels of walk-encoded models, written so that training reads the bytes the
+    // predictor makes. One at a time, each about 1.25 GB for the full dataset.
+    type Channel = fn(&OccupancyGrid, &Point, &Point) -> Vec<u8>;
+    for (file, channel) in [
+        ("walks.npy", walk_channel as Channel),
+        ("octile_walks.npy", octile_walk_channel),
+    ] {
+        let bytes: Vec<u8> = data
+            .samples
+            .par_iter()
+            .flat_map_iter(|s| channel(&data.maps[s.map].planning, &s.start, &s.goal))
+            .collect();
+        write_file(&dir.join(file), |b| {
+            npy::write(b, &[data.samples.len(), h, w], &bytes)
+        })?;
+    }
     let check: Vec<f32> = data
         .samples
         .iter()

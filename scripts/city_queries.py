@@ -1,0 +1,30 @@
+"""The city-crop queries the octile probes draw (scripts/walk_band_probe.py,
+scripts/octile_gate_probe.py): 224 x 224 crops of Boston_0_256 and Paris_0_256 in turn (the
+held-out cities) at offsets from numpy's generator seeded `seed`, margin 2, one query each
+between two random free cells at least 100 apart that LTA* joins with at least one waypoint.
+"""
+import math
+
+import numpy as np
+import cnrrt
+
+
+def city_crop_queries(seed: int, count: int):
+    """Yields `count` tuples (prepared map, start, goal, LTA* labels)."""
+    rng = np.random.default_rng(seed)
+    cities = [cnrrt.load_map(f"fixtures/movingai/{c}_0_256.map") for c in ("Boston", "Paris")]
+    done = 0
+    while done < count:
+        city = cities[done % 2]
+        r0, c0 = rng.integers(0, city.shape[0] - 224 + 1, 2)
+        m = cnrrt.Map(city[r0:r0 + 224, c0:c0 + 224], 2.0)
+        ys, xs = np.nonzero(~m.planning)
+        i, j = rng.integers(0, len(xs), 2)
+        s, g = (int(xs[i]), int(ys[i])), (int(xs[j]), int(ys[j]))
+        if math.dist(s, g) < 100:
+            continue
+        labels = m.lta_star(s, g)
+        if not labels.success or len(labels.waypoints) == 0:
+            continue
+        done += 1
+        yield m, s, g, labels
