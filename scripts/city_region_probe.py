@@ -7,7 +7,8 @@ city gap stays") quotes what it prints.
     .venv/bin/python scripts/city_region_probe.py > docs/results/city-region/probe.md
                                                         (about 7 minutes)
 
-The queries of scripts/city_queries.py from numpy seed 98101 (used nowhere else). The regions:
+The queries of scripts/city_queries.py from numpy seed 98101 (used elsewhere only by
+scripts/heatmap_trial.sh, which plans on the same queries). The regions:
 - the label's discs round the LTA* waypoints at other radii (the label's radius is 6), and at
   radius 6 round points a few cells from each waypoint, in a seeded random direction (a
   prediction that places each waypoint that far off);

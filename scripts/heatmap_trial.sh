@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The keypoint-heatmap trial (docs/decisions.md, "A keypoint heatmap for the waypoint
-# channel"): retrains the fifth model's waypoint channel as a heatmap for two epochs (about
-# 23 minutes on 2 cores), then plans on 100 fresh city crops (numpy seed 98101, the queries of
-# docs/results/city-region/) with discs round its peaks, and writes
+# channel"): fine-tunes the fifth model with a heatmap as the waypoint target for two epochs
+# (about 24 minutes on 2 cores), then plans on the 100 city crops of
+# scripts/city_region_probe.py (numpy seed 98101) with discs round its peaks, and writes
 # docs/results/city-region/heatmap.md. Needs the dataset (scripts/datasets.sh), the package
 # in .venv and the training environment in $PY (default /work/trainenv/bin/python).
 set -euo pipefail
@@ -10,8 +10,9 @@ cd "$(dirname "$0")/.."
 PY=${PY:-/work/trainenv/bin/python}
 work=target/heatmap-trial
 mkdir -p "$work"
-"$PY" scripts/heatmap_trial/train_heatmap.py 2.0 2 "$work/checkpoint.pt"
+# The queries first: it fails in seconds where the package is missing, before the training.
 .venv/bin/python scripts/heatmap_trial/queries.py 98101 100 "$work/queries.pkl"
+"$PY" scripts/heatmap_trial/train_heatmap.py 2.0 2 "$work/checkpoint.pt"
 "$PY" scripts/heatmap_trial/heatmaps.py "$work/queries.pkl" "$work/checkpoint.pt" "$work/heatmaps.pkl"
 {
   echo "# A keypoint heatmap for the waypoint channel, on city crops"
@@ -21,4 +22,6 @@ mkdir -p "$work"
   echo "scripts/city_queries.py from numpy seed 98101, Convex-Neural RRT*, paper profile, seeds 0-19)."
   echo
   .venv/bin/python scripts/heatmap_trial/plan_regions.py "$work/heatmaps.pkl" 0.05,0.1,0.2,0.3
-} > docs/results/city-region/heatmap.md
+} > "$work/heatmap.md"
+# Replaced only once the whole table is written.
+mv "$work/heatmap.md" docs/results/city-region/heatmap.md

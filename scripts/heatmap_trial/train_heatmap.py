@@ -1,12 +1,12 @@
-"""Step 2 of the heatmap trial (scripts/heatmap_trial.sh), exploratory: the fifth model's
-waypoint channel retrained as a keypoint heatmap, so that its peaks might mark the route's
+"""Step 2 of the heatmap trial (scripts/heatmap_trial.sh), exploratory: the fifth model
+fine-tuned with a keypoint heatmap as its waypoint target, so that its peaks might mark the route's
 turns rather than the route (docs/decisions.md, "A keypoint heatmap for the waypoint channel").
 
 The waypoint target is a Gaussian of standard deviation SIGMA cells round each LTA* waypoint
 (1 at the waypoint's cell), with CenterNet's penalty-reduced focal loss; the path channel keeps
 train.py's loss. Starts from fixtures/models/checkpoint.pt with a fresh Adam at 3e-4, batch 16,
 the 8 square symmetries as augmentation, seed 0; writes the checkpoint after every epoch. Runs
-in the training environment (about 11 minutes an epoch on 2 cores):
+in the training environment (about 12 minutes an epoch on 2 cores):
 
     /work/trainenv/bin/python scripts/heatmap_trial/train_heatmap.py SIGMA EPOCHS OUT
 """
@@ -41,7 +41,7 @@ def batch(data, idx, sigma, rng):
     random one of the 8 square symmetries, as `Dataset.batch`."""
     inputs, targets = [], []
     for i in idx:
-        x, y = data.encode(i), data.targets[i].astype(np.float32).copy()
+        x, y = data.encode(i), data.targets[i].astype(np.float32)
         y[0] = heatmap(data, i, sigma)
         k, flip = int(rng.integers(4)), bool(rng.integers(2))
         x, y = np.rot90(x, k, axes=(1, 2)), np.rot90(y, k, axes=(1, 2))
@@ -66,11 +66,11 @@ def main():
     torch.manual_seed(0)
     rng = np.random.default_rng(0)
     torch.set_num_threads(2)
-    data = Dataset("target/dataset", channels=4)
-    train_idx = data.indices("train")
     shipped = torch.load("fixtures/models/checkpoint.pt", weights_only=False)
+    data = Dataset("target/dataset", channels=shipped["in_channels"])
+    train_idx = data.indices("train")
     net = UNet(shipped["base"], arch=shipped["arch"], stem_stride=shipped["stem_stride"],
-               in_channels=4).to(memory_format=torch.channels_last)
+               in_channels=shipped["in_channels"]).to(memory_format=torch.channels_last)
     net.load_state_dict(shipped["net"])
     positives = data.targets[train_idx].mean(axis=(0, 2, 3), dtype=np.float64)
     pos_weight = torch.tensor(np.sqrt((1 - positives) / positives), dtype=torch.float32)
@@ -90,7 +90,7 @@ def main():
                 print(f"epoch {epoch} step {step + 1}/{steps} loss {running / (step + 1):.4f} "
                       f"{time.time() - started:.0f} s", flush=True)
         torch.save({"net": net.state_dict(), "base": shipped["base"], "arch": shipped["arch"],
-                    "stem_stride": shipped["stem_stride"], "in_channels": 4, "epoch": epoch,
+                    "stem_stride": shipped["stem_stride"], "in_channels": shipped["in_channels"], "epoch": epoch,
                     "sigma": sigma}, out)
         print(f"epoch {epoch} done in {time.time() - started:.0f} s", flush=True)
 
