@@ -107,12 +107,12 @@ def orientation_votes(prepared, start, goal, model):
     return count
 
 
-def regions_of(prepared, start, goal, labels, model, rng):
-    """The regions of the table for one query, in its order: (name, boolean cells)."""
+def regions_of(prepared, start, goal, labels, region, model, rng):
+    """The regions of the table for one query, in its order: (name, boolean cells). `region`
+    is the shipped model's region for the query."""
     label = labels.waypoint_mask.astype(bool)
     assert (discs(label.shape, labels.waypoints, LABEL_RADIUS) == label).all(), \
         "the label is the discs round the waypoints"
-    region = prepared.plan(start, goal, "convex-neural-rrt-star", 0, profile="paper", model=model).region
     votes = orientation_votes(prepared, start, goal, model)
     assert (votes[region] >= 1).all(), "the unturned orientation's region is the model's"
     angles = rng.uniform(0.0, 2 * math.pi, len(labels.waypoints))
@@ -147,10 +147,11 @@ def main():
         waypoint_cells = np.rint(labels.waypoints).astype(int)
         waypoint_count += len(waypoint_cells)
         corner_x, corner_y = prepared.corners[:, 0], prepared.corners[:, 1]
-        regions = regions_of(prepared, start, goal, labels, model, rng)
-        label, region = regions[0][1], dict(regions)["model (shipped)"]
-
         shipped = prepared.plan(start, goal, "convex-neural-rrt-star", 0, profile="paper", model=model)
+        region = shipped.region
+        regions = regions_of(prepared, start, goal, labels, region, model, rng)
+        label = regions[0][1]
+
         as_mask = prepared.plan(start, goal, "convex-neural-rrt-star", 0, profile="paper",
                                 mask=region.astype(np.uint8))
         assert (as_mask.success, as_mask.length) == (shipped.success, shipped.length), \

@@ -19,7 +19,7 @@ import torch
 
 TRAINING = Path(__file__).resolve().parents[2] / "training"
 sys.path.insert(0, str(TRAINING))
-from cnrrt_train.data import Dataset  # noqa: E402
+from cnrrt_train.data import Dataset, random_symmetry  # noqa: E402
 from cnrrt_train.model import UNet  # noqa: E402
 from train import balanced_loss  # noqa: E402
 
@@ -38,15 +38,12 @@ def heatmap(data, i, sigma):
 
 def batch(data, idx, sigma, rng):
     """Inputs and targets (channel 0 the heatmap, channel 1 the path mask), each sample in a
-    random one of the 8 square symmetries, as `Dataset.batch`."""
+    random one of the 8 square symmetries, as `Dataset.batch` draws them."""
     inputs, targets = [], []
     for i in idx:
         x, y = data.encode(i), data.targets[i].astype(np.float32)
         y[0] = heatmap(data, i, sigma)
-        k, flip = int(rng.integers(4)), bool(rng.integers(2))
-        x, y = np.rot90(x, k, axes=(1, 2)), np.rot90(y, k, axes=(1, 2))
-        if flip:
-            x, y = x[:, :, ::-1], y[:, :, ::-1]
+        x, y = random_symmetry(x, y, rng)
         inputs.append(np.ascontiguousarray(x))
         targets.append(np.ascontiguousarray(y))
     return torch.from_numpy(np.stack(inputs)), torch.from_numpy(np.stack(targets))

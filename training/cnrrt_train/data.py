@@ -15,6 +15,16 @@ import torch
 ENDPOINT_RADIUS = 3.0
 
 
+def random_symmetry(x: np.ndarray, y: np.ndarray, rng: np.random.Generator):
+    """The input and target planes `(C, H, W)` in the same random one of the 8 square
+    symmetries (a quarter-turn count, then a flip, drawn from `rng` in that order)."""
+    k, flip = int(rng.integers(4)), bool(rng.integers(2))
+    x, y = np.rot90(x, k, axes=(1, 2)), np.rot90(y, k, axes=(1, 2))
+    if flip:
+        x, y = x[:, :, ::-1], y[:, :, ::-1]
+    return x, y
+
+
 class Dataset:
     """`channels` is 3 (the plain encoding), 4 (and the walk channel of `walks.npy`, which
     the Rust writer computes: cnrrt_dataset::walk_channel) or 5 (and the octile walk channel
@@ -81,10 +91,7 @@ class Dataset:
         for i in idx:
             x, y = self.encode(i), self.targets[i].astype(np.float32)
             if rng is not None:
-                k, flip = int(rng.integers(4)), bool(rng.integers(2))
-                x, y = np.rot90(x, k, axes=(1, 2)), np.rot90(y, k, axes=(1, 2))
-                if flip:
-                    x, y = x[:, :, ::-1], y[:, :, ::-1]
+                x, y = random_symmetry(x, y, rng)
             xs.append(np.ascontiguousarray(x))
             ys.append(np.ascontiguousarray(y))
         return torch.from_numpy(np.stack(xs)), torch.from_numpy(np.stack(ys))
