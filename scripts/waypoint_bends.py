@@ -31,27 +31,32 @@ GRAZE = 2.0  # cells
 
 
 def committed_queries(folder, key):
-    """(set name, prepared map, start, goal) for each scenario of a committed folder."""
+    """(set name, prepared map, start, goal, LTA* labels) for each scenario of a committed
+    folder."""
     with open(f"{folder}/scenarios.json") as f:
         for s in json.load(f):
             prepared = cnrrt.Map(cnrrt.load_map(f"{folder}/{s['map']}"), s["margin"])
-            yield s[key], prepared, tuple(map(int, s["start"])), tuple(map(int, s["goal"]))
+            start, goal = tuple(map(int, s["start"])), tuple(map(int, s["goal"]))
+            yield s[key], prepared, start, goal, prepared.lta_star(start, goal)
 
 
 def all_queries():
     yield from committed_queries("fixtures/maps", "density")
     for family in ("thin-walls", "maze", "curved", "rooms", "city-crop"):
         yield from committed_queries(f"fixtures/families/{family}", "family")
-    for prepared, start, goal, _ in city_crop_queries(CITY_SEED, CITY_QUERIES):
-        yield "city crops, held out (seed 98101)", prepared, start, goal
+    for prepared, start, goal, labels in city_crop_queries(CITY_SEED, CITY_QUERIES):
+        yield f"city crops, held out (seed {CITY_SEED})", prepared, start, goal, labels
 
 
 def bends(path):
-    """The turning angle (degrees) at each interior vertex of the polyline `path`."""
+    """The turning angle (degrees) at each interior vertex of the polyline `path` (a taut
+    path has no zero-length segment)."""
     out = []
     for a, b, c in zip(path[:-2], path[1:-1], path[2:]):
         u, v = b - a, c - b
-        cos = float(u @ v) / (np.linalg.norm(u) * np.linalg.norm(v))
+        lengths = np.linalg.norm(u) * np.linalg.norm(v)
+        assert lengths > 0, "a repeated path vertex"
+        cos = float(u @ v) / lengths
         out.append(math.degrees(math.acos(max(-1.0, min(1.0, cos)))))
     return out
 
@@ -59,14 +64,16 @@ def bends(path):
 def main():
     model = cnrrt.Model()
     sets = {}
-    for name, prepared, start, goal in all_queries():
-        labels = prepared.lta_star(start, goal)
-        if not labels.success:
-            continue
-        row = sets.setdefault(name, {"queries": 0, "bends": [], "grazed": 0, "label_corners": 0,
+    for name, prepared, start, goal, labels in all_queries():
+        assert labels.success, "every committed problem and every drawn query is solvable"
+        row = sets.setdefault(name, {"queries": 0, "bends": [], "segments": [], "fallbacks": 0,
+                                     "grazed": 0, "label_corners": 0,
                                      "covered": {True: [0, 0], False: [0, 0]},
                                      "region_corners": 0, "region_grazed": 0})
         row["queries"] += 1
+        # A grid fallback's waypoints are vertices of a tautened grid path, not corners.
+        row["fallbacks"] += int(labels.grid_fallback)
+        row["segments"] += list(np.linalg.norm(np.diff(labels.path, axis=0), axis=1))
         region = prepared.plan(start, goal, "convex-neural-rrt-star", 0, profile="paper", model=model).region
         label = labels.waypoint_mask.astype(bool)
         corners = prepared.corners
@@ -95,15 +102,16 @@ def main():
           f"waypoint and out of it; shallow means under {SHALLOW:g}°. A grazed corner is a convex "
           f"corner within {GRAZE:g} cells of the path and more than {LABEL_RADIUS} cells from the start, "
           "the goal and every waypoint. The model is the shipped one, at its operating point.\n")
-    print("| set | queries | waypoints per query | median bend (°) | shallow bends | "
-          "grazed corners per query | label's corners per query | model recall, shallow / other bends | "
-          "model's corners per query | of them grazed |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
+    print("| set | queries | grid fallbacks | waypoints per query | median segment (cells) | "
+          "median bend (°) | shallow bends | grazed corners per query | label's corners per query | "
+          "model recall, shallow / other bends | model's corners per query | of them grazed |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     for name, row in sets.items():
         q, b = row["queries"], row["bends"]
         shallow = sum(x < SHALLOW for x in b)
         rec = {k: (f"{c / n:.3f}" if n else "-") for k, (c, n) in row["covered"].items()}
-        print(f"| {name} | {q} | {len(b) / q:.1f} | {statistics.median(b):.1f} | "
+        print(f"| {name} | {q} | {row['fallbacks']} | {len(b) / q:.1f} | {statistics.median(row['segments']):.1f} | "
+              f"{statistics.median(b):.1f} | "
               f"{100 * shallow / len(b):.0f} % | {row['grazed'] / q:.1f} | {row['label_corners'] / q:.1f} | "
               f"{rec[True]} / {rec[False]} | {row['region_corners'] / q:.1f} | "
               f"{row['region_grazed'] / q:.1f} |")

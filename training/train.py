@@ -67,16 +67,23 @@ def corner_cells(x):
     return (occ < 0.5) & (around.round() == 1)
 
 
-def corner_loss(logits, target, x, pos_weight):
+def corner_loss(logits, target, x, pos_weight, graze_weight=0.0):
     """Class-balanced BCE of the waypoint channel at the convex corners only: the cells
     Convex-Neural RRT* reads the waypoint mask at (a corner is predicted when its cell is in
     the mask), so the network is taught exactly the decision the planner uses.
-    `pos_weight` = sqrt(negatives / positives) among the training corners."""
+    `pos_weight` = sqrt(negatives / positives) among the training corners. With
+    `graze_weight` g > 0, a negative corner inside the path label (within 3 cells of the
+    path, away from every waypoint disc: a corner the path grazes without turning) weighs
+    1 + g (docs/decisions.md, "What the waypoint channel would have to see")."""
     at = corner_cells(x)[:, 0]
     if not at.any():
         return logits.sum() * 0.0
+    weight = None
+    if graze_weight:
+        grazed = (target[:, 0] < 0.5) & (target[:, 1] >= 0.5)
+        weight = 1.0 + graze_weight * grazed[at].to(logits.dtype)
     return F.binary_cross_entropy_with_logits(
-        logits[:, 0][at], target[:, 0][at], pos_weight=pos_weight
+        logits[:, 0][at], target[:, 0][at], weight=weight, pos_weight=pos_weight
     )
 
 
@@ -199,6 +206,8 @@ def main():
                     help="shift the waypoint logits so this share of the validation split's LTA* waypoints is covered at 0.5 (0: no shift)")
     ap.add_argument("--corner-weight", type=float, default=0.0,
                     help="weight of a waypoint BCE term at the convex corners only (0: off, the loss of the first 12 epochs)")
+    ap.add_argument("--graze-weight", type=float, default=0.0,
+                    help="extra weight of the corner term's negatives inside the path label, the corners a path grazes (0: off; needs --corner-weight)")
     ap.add_argument("--resume", type=Path, default=None, help="checkpoint.pt to continue from")
     ap.add_argument("--walk-channel", action="store_true",
                     help="a fourth input channel, the walk channel of walks.npy (a 3-channel checkpoint is widened, its new weights at zero)")
@@ -310,7 +319,7 @@ def main():
                 logits = net(x)
             loss = balanced_loss(logits.float(), y, pos_weight)
             if args.corner_weight:
-                loss = loss + args.corner_weight * corner_loss(logits.float(), y, x, corner_pos_weight)
+                loss = loss + args.corner_weight * corner_loss(logits.float(), y, x, corner_pos_weight, args.graze_weight)
             opt.zero_grad(set_to_none=True)
             loss.backward()
             opt.step()
@@ -402,6 +411,7 @@ def main():
             "pos_weight": pos_weight.tolist(),
             # This part's corner term (each part's command says its own).
             "corner_weight": args.corner_weight,
+            "graze_weight": args.graze_weight,
             "corner_pos_weight": float(corner_pos_weight) if corner_pos_weight is not None else None,
             "resumed_from": str(args.resume) if args.resume else None,
             # A resumed call that trains no further epoch (an export at another operating
