@@ -74,7 +74,7 @@ def corner_loss(logits, target, x, pos_weight, graze_weight=0.0):
     `pos_weight` = sqrt(negatives / positives) among the training corners. With
     `graze_weight` g > 0, a negative corner inside the path label (within 3 cells of the
     path, away from every waypoint disc: a corner the path grazes without turning) weighs
-    1 + g (docs/decisions.md, "What the waypoint channel would have to see")."""
+    1 + g (docs/decisions.md, "A graze term")."""
     at = corner_cells(x)[:, 0]
     if not at.any():
         return logits.sum() * 0.0
