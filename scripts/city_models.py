@@ -17,9 +17,8 @@ import numpy as np
 import cnrrt
 
 from city_queries import city_crop_queries
-from city_region_probe import LABEL_RADIUS, distance_to_path
 from pool_gap import t_975
-from waypoint_bends import GRAZE
+from waypoint_bends import grazed_corners
 
 
 def paired(rows, against):
@@ -44,10 +43,7 @@ def main():
         waypoints += len(cells)
         corners = prepared.corners
         cx, cy = corners[:, 0], corners[:, 1]
-        anchors = np.vstack([labels.waypoints.reshape(-1, 2), [start, goal]]).astype(float)
-        points = corners.astype(float)
-        away = np.min(np.linalg.norm(points[:, None] - anchors[None], axis=2), axis=1) > LABEL_RADIUS
-        grazed = away & (distance_to_path(points, labels.path) <= GRAZE)
+        grazed = grazed_corners(corners, labels, start, goal)
         regions = [labels.waypoint_mask.astype(bool)]
         for model in models:
             regions.append(prepared.plan(start, goal, "convex-neural-rrt-star", 0, profile="paper",

@@ -4,28 +4,34 @@
 # corner term's negatives inside the path label weighted 5 instead of 1
 # (`train.py --graze-weight 4`), exported at validation recall 0.98 as the shipped model is,
 # then both models paired with the label on 100 fresh city crops (numpy seed 98303, 20
-# seeds). Writes docs/results/city-region/graze.md; about 40 minutes on 2 cores, the
-# training alone on the machine.
+# seeds). Writes docs/results/city-region/graze.md; about 15 minutes of training on an idle
+# 2-core machine, then a minute of planning.
 set -euo pipefail
-py=${PY:-.venv/bin/python}            # the Python with the cnrrt package (README)
-train_py=${TRAIN_PY:-.venv/bin/python} # a Python with training/requirements.lock installed
+cd "$(dirname "$0")/.."
+py=${PY:-.venv/bin/python}               # PY: a Python with training/requirements.lock installed
+cnrrt_py=${CNRRT_PY:-.venv/bin/python}   # CNRRT_PY: a Python with the cnrrt package (README)
+$py -c "import torch" || { echo "graze_trial.sh: PY=$py cannot import torch" >&2; exit 1; }
+$cnrrt_py -c "import cnrrt" || { echo "graze_trial.sh: CNRRT_PY=$cnrrt_py cannot import cnrrt" >&2; exit 1; }
 cargo build --release -p cnrrt-cli
 source scripts/datasets.sh
 dataset_three_scales target/dataset
 out=target/candidates/graze-30
 mkdir -p $out
-$train_py training/train.py --data target/dataset --out $out --resume fixtures/models/checkpoint.pt \
-    --walk-channel --epochs 30 --corner-weight 1 --graze-weight 4 --recall-target 0.98 | tee $out/train.log
+$py training/train.py --data target/dataset --out $out --resume fixtures/models/checkpoint.pt \
+    --walk-channel --epochs 30 --corner-weight 1 --graze-weight 4 --recall-target 0.98 2>&1 | tee $out/train.log
+command=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["training"]["parts"][-1]["command"])' \
+    $out/guidance.json)
+pairs=$($cnrrt_py scripts/city_models.py --seed 98303 fixtures/models/guidance.onnx $out/guidance.onnx)
 {
     echo "# A graze term for the waypoint channel, on held-out city crops"
     echo
     echo "Regenerate: \`scripts/graze_trial.sh\` (the script's comment says what it trains)."
     echo
-    echo "The candidate: \`$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["training"]["parts"][-1]["command"])' $out/guidance.json)\`."
+    echo "The candidate: \`$command\`."
     echo "Its epochs and operating point, as train.py printed them:"
     echo
     grep '^epoch\|^operating point' $out/train.log | sed 's/^/    /'
     echo
-    $py scripts/city_models.py --seed 98303 fixtures/models/guidance.onnx $out/guidance.onnx
-} > docs/results/city-region/graze.md.new
-mv docs/results/city-region/graze.md.new docs/results/city-region/graze.md
+    echo "$pairs"
+} > $out/graze.md
+mv $out/graze.md docs/results/city-region/graze.md

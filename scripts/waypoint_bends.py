@@ -13,6 +13,9 @@ waypoint and lies within GRAZE cells of the path, away from the start, the goal 
 waypoint (farther than the label's radius from each): seen locally, a corner like it and a
 waypoint of small bend look alike. The last columns say how much of the shipped model's
 region falls on those: its waypoint recall split by bend, and its corners that are grazed.
+Also counted: the queries LTA* answered by its grid fallback (whose waypoints are vertices of
+a tautened grid path, not corners), and the median length of the path's segments, the legs
+from the start and to the goal included.
 """
 import json
 import math
@@ -61,6 +64,16 @@ def bends(path):
     return out
 
 
+def grazed_corners(corners, labels, start, goal):
+    """For each convex corner (x, y), whether the path of `labels` grazes it: within GRAZE
+    cells of the path and more than the label's radius from the start, the goal and every
+    waypoint."""
+    anchors = np.vstack([labels.waypoints.reshape(-1, 2), [start, goal]]).astype(float)
+    points = corners.astype(float)
+    away = np.min(np.linalg.norm(points[:, None] - anchors[None], axis=2), axis=1) > LABEL_RADIUS
+    return away & (distance_to_path(points, labels.path) <= GRAZE)
+
+
 def main():
     model = cnrrt.Model()
     sets = {}
@@ -86,10 +99,7 @@ def main():
             counts = row["covered"][bend < SHALLOW]
             counts[0] += int(region[y, x])
             counts[1] += 1
-        anchors = np.vstack([labels.waypoints.reshape(-1, 2), [start, goal]]).astype(float)
-        points = corners.astype(float)
-        away = np.min(np.linalg.norm(points[:, None] - anchors[None], axis=2), axis=1) > LABEL_RADIUS
-        grazed = away & (distance_to_path(points, labels.path) <= GRAZE)
+        grazed = grazed_corners(corners, labels, start, goal)
         row["grazed"] += int(grazed.sum())
         row["region_grazed"] += int((grazed & region[cy, cx]).sum())
 

@@ -226,6 +226,8 @@ def main():
     # slower on this project's 2-core machine, so float32 is the default.
     ap.add_argument("--bf16", action="store_true", help="bfloat16 autocast (fast only with native bf16)")
     args = ap.parse_args()
+    if args.graze_weight < 0 or (args.graze_weight and not args.corner_weight):
+        ap.error("--graze-weight must be 0 or more, and needs --corner-weight (it weights the corner term's negatives)")
 
     torch.manual_seed(args.seed)
     rng = np.random.default_rng(args.seed)
