@@ -10,21 +10,14 @@ definition), its waypoint recall, its success, and the paired differences, each 
 interval with the query as the unit. Prints a markdown table.
 """
 import argparse
-import math
 import statistics
 
 import numpy as np
 import cnrrt
 
 from city_queries import city_crop_queries
-from pool_gap import t_975
+from city_region_probe import paired
 from waypoint_bends import grazed_corners
-
-
-def paired(rows, against):
-    diffs = [a - b for a, b in zip(rows, against)]
-    half = t_975(len(diffs) - 1) * statistics.stdev(diffs) / math.sqrt(len(diffs))
-    return f"{100 * statistics.fmean(diffs):+.1f} ± {100 * half:.1f}"
 
 
 def main():
