@@ -34,7 +34,7 @@ import torch.nn.functional as F
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from cnrrt_train.data import Dataset  # noqa: E402
-from cnrrt_train.model import ARCHITECTURES, Exported, UNet, widen_input  # noqa: E402
+from cnrrt_train.model import ARCHITECTURES, Exported, UNet, finer_stem_state, widen_input  # noqa: E402
 from parity import write_parity  # noqa: E402
 
 CHANNELS = ("waypoint", "path")
@@ -215,6 +215,9 @@ def main():
                     help="and a fifth, the octile walk channel of octile_walks.npy (implies --walk-channel; a narrower checkpoint is widened, its new weights at zero)")
     ap.add_argument("--refine", type=int, default=0,
                     help="a full-resolution refinement of this many channels after the head (added to a checkpoint without one at zero output)")
+    ap.add_argument("--finer-stem", action="store_true",
+                    help="continue a stride-4 checkpoint as the stride-2 network of half its base: its levels become levels 1-4, "
+                    "the new full-resolution level, stem and head start fresh, Adam starts afresh (docs/decisions.md, \"A finer stem\")")
     ap.add_argument("--max-minutes", type=float, default=0, help="stop after the epoch that ends past this (0: no limit)")
     ap.add_argument("--lr", type=float, default=None,
                     help="Adam's learning rate (default: 1e-3, the paper's; a resumed part keeps its checkpoint's)")
@@ -228,6 +231,8 @@ def main():
     args = ap.parse_args()
     if args.graze_weight < 0 or (args.graze_weight and not args.corner_weight):
         ap.error("--graze-weight must be 0 or more, and needs --corner-weight (it weights the corner term's negatives)")
+    if args.finer_stem and not args.resume:
+        ap.error("--finer-stem needs --resume: it continues a stride-4 checkpoint at stride 2")
 
     torch.manual_seed(args.seed)
     rng = np.random.default_rng(args.seed)
@@ -261,6 +266,11 @@ def main():
     if resumed is not None:
         # The architecture is the checkpoint's: a resumed run continues the same network.
         args.arch, args.base, args.stem_stride = resumed["arch"], resumed["base"], resumed["stem_stride"]
+    if args.finer_stem:
+        if args.stem_stride != 4 or args.base % 2 or resumed.get("refine", 0) or args.refine:
+            raise SystemExit(f"--finer-stem: {args.resume} has stem stride {args.stem_stride}, base {args.base}, "
+                             f"refinement {resumed.get('refine', 0)}; expected stride 4, an even base and no refinement")
+        args.base, args.stem_stride = args.base // 2, 2
     # A checkpoint's refinement stays; --refine adds one to a checkpoint without.
     refine = resumed.get("refine", 0) if resumed else 0
     if args.refine and refine and args.refine != refine:
@@ -277,7 +287,16 @@ def main():
     if refine and not grown:
         groups.append({"params": list(net.refine.parameters())})
     opt = torch.optim.Adam(groups, lr=lr)
-    if resumed is not None:
+    finer_fresh = None
+    if args.finer_stem:
+        widen_input(resumed["net"], resumed["optimizer"], in_channels)
+        state, finer_fresh = finer_stem_state(resumed["net"])
+        missing, unexpected = net.load_state_dict(state, strict=False)
+        assert not unexpected and all(k.startswith(tuple(finer_fresh)) for k in missing), (missing, unexpected)
+        # Adam starts afresh: the moments of the stride-4 network's parameters do not map
+        # one to one (some are dropped), and its step count would skip the new layers' warm-up.
+        print(f"finer stem: stride-2 network of base {args.base} from {args.resume}; fresh: {', '.join(finer_fresh)}", flush=True)
+    elif resumed is not None:
         if resumed.get("in_channels", 3) < in_channels:
             widen_input(resumed["net"], resumed["optimizer"], in_channels)
             print(f"widened the checkpoint's input to {in_channels} channels (new weights at zero)", flush=True)
@@ -293,6 +312,7 @@ def main():
         if args.lr is not None:
             for group in opt.param_groups:
                 group["lr"] = args.lr
+    if resumed is not None:
         rng.bit_generator.state = resumed["rng"]
         torch.set_rng_state(resumed["torch_rng"])
         history, first_epoch = resumed["history"], resumed["epoch"] + 1
@@ -310,7 +330,7 @@ def main():
     step = 0
     args.out.mkdir(parents=True, exist_ok=True)
     this_part = {"command": " ".join(["training/train.py"] + sys.argv[1:]), "first_epoch": first_epoch,
-                 "lr": args.lr}
+                 "lr": args.lr, "finer_stem": args.finer_stem}
     for epoch in range(first_epoch, args.epochs + 1):
         order = rng.permutation(train_idx)
         t0, running = time.time(), 0.0

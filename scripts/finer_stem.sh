@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# The finer stem (docs/decisions.md, "A finer stem"): the fifth model continued as the
+# stride-2 network of base 8 (`train.py --finer-stem`: its levels become levels 1–4, a new
+# full-resolution level, stem and head start fresh), 5 epochs (27–31) at learning rate 10⁻³
+# and 4 (32–35) at 3·10⁻⁴ as the fifth model's own schedule ended, exported at validation
+# recall 0.98; its inference and load time; then it and the fifth model on the tuning
+# collection (for the choice), on 100 fresh city crops (numpy seed 98505) and on a held-out
+# sample of fresh seeds (95 000 upwards; for the report):
+#   scripts/finer_stem.sh
+# About 40 minutes of training on an idle 2-core machine, then about 40 of benchmarks, one run
+# at a time. The fifth model comes from git history (commit 42f7b7a), so the script reruns
+# the same experiment after the shipped model changes.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+py=${PY:-.venv/bin/python}               # PY: a Python with training/requirements.lock installed
+cnrrt_py=${CNRRT_PY:-.venv/bin/python}   # CNRRT_PY: a Python with the cnrrt package (README)
+$py -c "import torch" || { echo "finer_stem.sh: PY=$py cannot import torch" >&2; exit 1; }
+$cnrrt_py -c "import cnrrt" || { echo "finer_stem.sh: CNRRT_PY=$cnrrt_py cannot import cnrrt" >&2; exit 1; }
+cargo build --release -p cnrrt-bench -p cnrrt-cli
+cargo bench -p cnrrt-predict --bench predict --no-run
+source scripts/datasets.sh
+dataset_three_scales target/dataset
+fifth=target/models/fifth-model
+mkdir -p $fifth
+git show 42f7b7a:fixtures/models/checkpoint.pt > $fifth/checkpoint.pt
+git show 42f7b7a:fixtures/models/guidance.onnx > $fifth/guidance.onnx
+out=target/candidates/finer-stem
+results=docs/results/finer-stem
+mkdir -p $out $results/candidates
+$py training/train.py --data target/dataset --out $out --resume $fifth/checkpoint.pt --finer-stem \
+    --walk-channel --corner-weight 1 --lr 1e-3 --epochs 31 --recall-target 0.98 2>&1 | tee $out/part1.log
+$py training/train.py --data target/dataset --out $out --resume $out/checkpoint.pt \
+    --walk-channel --corner-weight 1 --lr 3e-4 --epochs 35 --recall-target 0.98 2>&1 | tee $out/part2.log
+cp $out/guidance.json $results/candidates/finer-stem.json
+# Inference and load time, each model alone (criterion, as docs/model.md's table).
+{
+    echo "| model | predict_224 median (ms) | load median (ms) |"
+    echo "|---|---|---|"
+    for model in $fifth/guidance.onnx $out/guidance.onnx; do
+        CNRRT_BENCH_MODEL="$PWD/$model" cargo bench -q -p cnrrt-predict --bench predict -- \
+            --warm-up-time 1 --measurement-time 5 --noplot > /dev/null 2>&1
+        median() { python3 -c "import json,sys;print(f\"{json.load(open(sys.argv[1]))['median']['point_estimate']/1e6:.2f}\")" "$1"; }
+        echo "| \`$model\` | $(median target/criterion/predict_224/new/estimates.json) | $(median target/criterion/predictor_load/load_and_optimise/new/estimates.json) |"
+    done
+} > $results/timings.md
+models=$fifth/guidance.onnx,$out/guidance.onnx
+target/release/cnrrt-bench guidance --models $models --seeds 5 --collection tune --frames squash \
+    --processes 2 --made-by scripts/finer_stem.sh --out $results/tune
+$cnrrt_py scripts/city_models.py --seed 98505 $fifth/guidance.onnx $out/guidance.onnx > $results/city.md
+target/release/cnrrt-bench gap --models $models --maps 200 --seeds 20 --first-seed 95000 \
+    --made-by scripts/finer_stem.sh --out $results
+python3 scripts/pool_gap.py $results/gap.json --model $fifth/guidance.onnx \
+    --against $out/guidance.onnx > $results/paired.md
