@@ -7,9 +7,11 @@
 # collection (for the choice), on 100 fresh city crops (numpy seed 98505) and on a held-out
 # sample of fresh seeds (95 000 upwards; for the report):
 #   scripts/finer_stem.sh
-# About 40 minutes of training on an idle 2-core machine, then about 40 of benchmarks, one run
-# at a time. The fifth model comes from git history (commit 42f7b7a), so the script reruns
-# the same experiment after the shipped model changes.
+# About 45 minutes of training on 2 cores, then about 6 of benchmarks, one run at a time. The
+# fifth model comes from git history (commit 42f7b7a), so the script reruns the same
+# experiment after the shipped model changes. The committed candidate card records `--resume
+# fixtures/models/checkpoint.pt` for its first part, the same file as the fifth model's
+# checkpoint when it was trained; a rerun records the path below instead.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 py=${PY:-.venv/bin/python}               # PY: a Python with training/requirements.lock installed
@@ -51,3 +53,7 @@ target/release/cnrrt-bench gap --models $models --maps 200 --seeds 20 --first-se
     --made-by scripts/finer_stem.sh --out $results
 python3 scripts/pool_gap.py $results/gap.json --model $fifth/guidance.onnx \
     --against $out/guidance.onnx > $results/paired.md
+# The fifth model's gap pooled over its three held-out samples (600 maps per set).
+python3 scripts/pool_gap.py docs/results/gap-wide/gap.json docs/results/octile-walk/gap.json $results/gap.json \
+    --model fixtures/models/guidance.onnx --model $fifth/guidance.onnx --model $fifth/guidance.onnx \
+    > $results/pooled.md
