@@ -28,7 +28,7 @@ git show 42f7b7a:fixtures/models/checkpoint.pt > $fifth/checkpoint.pt
 git show 42f7b7a:fixtures/models/guidance.onnx > $fifth/guidance.onnx
 out=target/candidates/finer-stem
 results=docs/results/finer-stem
-mkdir -p $out $results/candidates
+mkdir -p $out $out-0 target/candidates/walk-lr $results/candidates
 $py training/train.py --data target/dataset --out $out --resume $fifth/checkpoint.pt --finer-stem \
     --walk-channel --corner-weight 1 --lr 1e-3 --epochs 31 --recall-target 0.98 2>&1 | tee $out/part1.log
 $py training/train.py --data target/dataset --out $out --resume $out/checkpoint.pt \
@@ -48,6 +48,16 @@ cp $out/guidance.json $results/candidates/finer-stem.json
 models=$fifth/guidance.onnx,$out/guidance.onnx
 target/release/cnrrt-bench guidance --models $models --seeds 5 --collection tune --frames squash \
     --processes 2 --made-by scripts/finer_stem.sh --out $results/tune
+# Both networks at offset 0 too (exports of the same weights, no epoch trained), against the
+# recall-0.98 exports on the tuning collection: does another operating point suit the finer
+# network better?
+$py training/train.py --data target/dataset --out target/candidates/walk-lr --resume $fifth/checkpoint.pt \
+    --walk-channel --corner-weight 1 --epochs 26
+$py training/train.py --data target/dataset --out $out-0 --resume $out/checkpoint.pt \
+    --walk-channel --corner-weight 1 --epochs 35
+target/release/cnrrt-bench guidance --seeds 5 --collection tune --frames squash --processes 2 \
+    --models $models,target/candidates/walk-lr/guidance.onnx,$out-0/guidance.onnx \
+    --made-by scripts/finer_stem.sh --out $results/operating-points
 $cnrrt_py scripts/city_models.py --seed 98505 $fifth/guidance.onnx $out/guidance.onnx > $results/city.md
 target/release/cnrrt-bench gap --models $models --maps 200 --seeds 20 --first-seed 95000 \
     --made-by scripts/finer_stem.sh --out $results
