@@ -4,7 +4,7 @@ bottleneck and back up to the last shared decoder level the two networks compute
 the same thing; every other parameter of the stride-2 network is one the function names as
 fresh. Needs only torch; exits non-zero on a mismatch.
 
-    /path/to/python-with-torch training/check_finer_stem.py
+    .venv/bin/python training/check_finer_stem.py
 """
 
 import sys
@@ -33,14 +33,17 @@ def middle(net: UNet, first: int, h: torch.Tensor) -> torch.Tensor:
 
 def main():
     torch.manual_seed(0)
-    coarse = UNet(8, stem_stride=4, in_channels=4)
-    # Batch-norm statistics away from their defaults, so a misplaced one shows.
+    # The shipped shapes: stride 4, base 16, the walk channel.
+    coarse = UNet(16, stem_stride=4, in_channels=4)
+    # Batch norm away from its defaults, so a misplaced one shows.
     for m in coarse.modules():
         if isinstance(m, torch.nn.BatchNorm2d):
             m.running_mean.uniform_(-1, 1)
             m.running_var.uniform_(0.5, 2)
+            m.weight.data.uniform_(0.5, 1.5)
+            m.bias.data.uniform_(-0.5, 0.5)
     state, fresh = finer_stem_state(coarse.state_dict())
-    fine = UNet(4, stem_stride=2, in_channels=4)
+    fine = UNet(8, stem_stride=2, in_channels=4)
     missing, unexpected = fine.load_state_dict(state, strict=False)
     assert not unexpected, f"keys the stride-2 network lacks: {unexpected}"
     assert missing and all(k.startswith(tuple(fresh)) for k in missing), f"left out, not named fresh: {missing}"
@@ -48,7 +51,7 @@ def main():
     named = {k for k in fine.state_dict() if k.startswith(tuple(fresh)) and not k.endswith("num_batches_tracked")}
     assert set(missing) == named, f"named fresh but mapped: {named - set(missing)}"
     coarse.eval(), fine.eval()
-    h = torch.rand(2, 8, 32, 32)
+    h = torch.rand(2, 16, 32, 32)
     with torch.no_grad():
         diff = (middle(coarse, 0, h) - middle(fine, 1, h)).abs().max().item()
     assert diff == 0.0, f"the shared levels differ by {diff}"

@@ -217,7 +217,8 @@ def main():
                     help="a full-resolution refinement of this many channels after the head (added to a checkpoint without one at zero output)")
     ap.add_argument("--finer-stem", action="store_true",
                     help="continue a stride-4 checkpoint as the stride-2 network of half its base: its levels become levels 1-4, "
-                    "the new full-resolution level, stem and head start fresh, Adam starts afresh (docs/decisions.md, \"A finer stem\")")
+                    "the new full-resolution level, stem and head start fresh, Adam starts afresh at --lr or 1e-3, not the checkpoint's rate "
+                    "(docs/decisions.md, \"A finer stem\")")
     ap.add_argument("--max-minutes", type=float, default=0, help="stop after the epoch that ends past this (0: no limit)")
     ap.add_argument("--lr", type=float, default=None,
                     help="Adam's learning rate (default: 1e-3, the paper's; a resumed part keeps its checkpoint's)")
@@ -233,6 +234,8 @@ def main():
         ap.error("--graze-weight must be 0 or more, and needs --corner-weight (it weights the corner term's negatives)")
     if args.finer_stem and not args.resume:
         ap.error("--finer-stem needs --resume: it continues a stride-4 checkpoint at stride 2")
+    if args.finer_stem and args.refine:
+        ap.error("--finer-stem does not take --refine: the stride-2 network has no refinement")
 
     torch.manual_seed(args.seed)
     rng = np.random.default_rng(args.seed)
@@ -267,9 +270,11 @@ def main():
         # The architecture is the checkpoint's: a resumed run continues the same network.
         args.arch, args.base, args.stem_stride = resumed["arch"], resumed["base"], resumed["stem_stride"]
     if args.finer_stem:
-        if args.stem_stride != 4 or args.base % 2 or resumed.get("refine", 0) or args.refine:
+        if args.stem_stride != 4 or args.base % 2 or resumed.get("refine", 0):
             raise SystemExit(f"--finer-stem: {args.resume} has stem stride {args.stem_stride}, base {args.base}, "
-                             f"refinement {resumed.get('refine', 0)}; expected stride 4, an even base and no refinement")
+                             f"refinement {resumed.get('refine', 0)}; expected stride 4, an even base and no refinement "
+                             "(a stride-2 checkpoint continues without --finer-stem)")
+        finer_source = {"arch": args.arch, "base": args.base, "stem_stride": args.stem_stride}
         args.base, args.stem_stride = args.base // 2, 2
     # A checkpoint's refinement stays; --refine adds one to a checkpoint without.
     refine = resumed.get("refine", 0) if resumed else 0
@@ -287,15 +292,14 @@ def main():
     if refine and not grown:
         groups.append({"params": list(net.refine.parameters())})
     opt = torch.optim.Adam(groups, lr=lr)
-    finer_fresh = None
     if args.finer_stem:
-        widen_input(resumed["net"], resumed["optimizer"], in_channels)
-        state, finer_fresh = finer_stem_state(resumed["net"])
+        # (The checkpoint's stem is left out, so a narrower input needs no widening.)
+        state, fresh_prefixes = finer_stem_state(resumed["net"])
         missing, unexpected = net.load_state_dict(state, strict=False)
-        assert not unexpected and all(k.startswith(tuple(finer_fresh)) for k in missing), (missing, unexpected)
-        # Adam starts afresh: the moments of the stride-4 network's parameters do not map
-        # one to one (some are dropped), and its step count would skip the new layers' warm-up.
-        print(f"finer stem: stride-2 network of base {args.base} from {args.resume}; fresh: {', '.join(finer_fresh)}", flush=True)
+        assert not unexpected and all(k.startswith(tuple(fresh_prefixes)) for k in missing), (missing, unexpected)
+        # Adam starts afresh: its state is indexed by parameter position, which the new level
+        # shifts, and some of the checkpoint's parameters are dropped.
+        print(f"finer stem: stride-2 network of base {args.base} from {args.resume}; fresh: {', '.join(fresh_prefixes)}", flush=True)
     elif resumed is not None:
         if resumed.get("in_channels", 3) < in_channels:
             widen_input(resumed["net"], resumed["optimizer"], in_channels)
@@ -330,7 +334,10 @@ def main():
     step = 0
     args.out.mkdir(parents=True, exist_ok=True)
     this_part = {"command": " ".join(["training/train.py"] + sys.argv[1:]), "first_epoch": first_epoch,
-                 "lr": args.lr, "finer_stem": args.finer_stem}
+                 "lr": args.lr}
+    if args.finer_stem:
+        # The epochs before this part trained another network: the one named here.
+        this_part["finer_stem_from"] = finer_source
     for epoch in range(first_epoch, args.epochs + 1):
         order = rng.permutation(train_idx)
         t0, running = time.time(), 0.0

@@ -169,19 +169,19 @@ def finer_stem_state(coarse: dict) -> tuple[dict, list[str]]:
     """A stride-4 checkpoint's weights placed in the stride-2 network of half its base
     (`train.py --finer-stem`): the stride-2 network's levels 1-4 have the stride-4 network's
     levels 0-3 exactly (same channels, same resolution), so they start from them, and only
-    the new full-resolution level, the stem, the first convolution of level 1 (it reads 8
-    channels, not 16) and the head start fresh. Returns the mapped state and the names of
-    the parameters of the stride-2 network it leaves fresh."""
+    the new full-resolution level, the stem, the first convolution of level 1 (it reads
+    base/2 channels, not base) and the head start fresh. Returns the mapped state and the
+    name prefixes of the stride-2 network's parameters it leaves fresh."""
     shifted = {}
     for key, value in coarse.items():
         part, rest = key.split(".", 1) if "." in key else (key, "")
         if part in ("enc", "up", "dec"):
             level, tail = rest.split(".", 1)
             level = int(level)
-            # Level 0's first convolution read the stride-4 stem's 16 channels; the stride-2
-            # network's level 1 reads the new level's 8.
+            # Level 0's first convolution read the stride-4 stem's base channels; the stride-2
+            # network's level 1 reads the new level's base/2.
             if part == "enc" and level == 0 and tail.startswith("0."):
                 continue
             shifted[f"{part}.{level + 1}.{tail}"] = value
-    fresh = ["stem.", "enc.0.", "enc.1.0.", "up.0.", "dec.0.", "head."]
-    return shifted, fresh
+    fresh_prefixes = ["stem.", "enc.0.", "enc.1.0.", "up.0.", "dec.0.", "head."]
+    return shifted, fresh_prefixes
