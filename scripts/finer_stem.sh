@@ -17,10 +17,7 @@
 # checkpoint when it was trained; a rerun records the path below instead.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-py=${PY:-.venv/bin/python}               # PY: a Python with training/requirements.lock installed
-cnrrt_py=${CNRRT_PY:-.venv/bin/python}   # CNRRT_PY: a Python with the cnrrt package (README)
-$py -c "import torch" || { echo "finer_stem.sh: PY=$py cannot import torch" >&2; exit 1; }
-$cnrrt_py -c "import cnrrt" || { echo "finer_stem.sh: CNRRT_PY=$cnrrt_py cannot import cnrrt" >&2; exit 1; }
+source scripts/pythons.sh   # py (PY) trains, cnrrt_py (CNRRT_PY) plans; both checked
 cargo build --release -p cnrrt-bench -p cnrrt-cli
 cargo bench -p cnrrt-predict --bench predict --no-run
 source scripts/datasets.sh

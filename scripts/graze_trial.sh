@@ -8,10 +8,7 @@
 # 2-core machine, then a minute of planning.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-py=${PY:-.venv/bin/python}               # PY: a Python with training/requirements.lock installed
-cnrrt_py=${CNRRT_PY:-.venv/bin/python}   # CNRRT_PY: a Python with the cnrrt package (README)
-$py -c "import torch" || { echo "graze_trial.sh: PY=$py cannot import torch" >&2; exit 1; }
-$cnrrt_py -c "import cnrrt" || { echo "graze_trial.sh: CNRRT_PY=$cnrrt_py cannot import cnrrt" >&2; exit 1; }
+source scripts/pythons.sh   # py (PY) trains, cnrrt_py (CNRRT_PY) plans; both checked
 cargo build --release -p cnrrt-cli
 source scripts/datasets.sh
 dataset_three_scales target/dataset
