@@ -1,14 +1,15 @@
-"""How well each source of evidence ranks a city crop's convex corners, and what the paper
-profile's success follows: the share of LTA* waypoints among the top corners at fixed region
-sizes, then the paper profile's success on some of those regions and on the label with corners
-added. docs/decisions.md ("Ranking the corners") quotes what it prints.
+"""How well each source of evidence ranks a city crop's convex corners, and how the paper
+profile fares on regions of equal size: the share of LTA* waypoints among the top corners at
+fixed region sizes, then the paper profile's success on some of those regions and on the
+label with corners added. docs/decisions.md ("Ranking the corners") quotes what it prints.
 
     .venv/bin/python scripts/corner_ranking.py --seed 99101 --models fixtures/models/guidance.onnx \
         target/candidates/finer-stem/guidance.onnx target/candidates/octile-32/guidance.onnx \
-        --label-plus --plan ... > docs/results/city-region/ranking.md      (about 4 minutes)
+        --label-plus --plan ... --out docs/results/city-region/ranking.md    (about 4 minutes)
 
-The two result files' first lines give their whole commands. The queries are
-scripts/city_queries.py's (held-out Boston and Paris crops). Every corner gets scores from:
+Each result file's Regenerate line gives its whole command. The two candidates are made by
+scripts/finer_stem.sh and scripts/octile_walk.sh. The queries are scripts/city_queries.py's
+(held-out Boston and Paris crops). Every corner gets scores from:
 - each network's waypoint probability p at the corner (onnxruntime on `Map.encode`, the input
   the predictor builds; the region the planners take is the corners at 0.5 or more);
 - the corner's detour, d(start, c) + d(c, goal) - d(start, goal) in cells, under four
@@ -17,13 +18,15 @@ scripts/city_queries.py's (held-out Boston and Paris crops). Every corner gets s
   shortest paths (LTA*, which the label itself comes from: a ceiling, not a predictor);
 - products p * exp(-detour / lambda) of a network's probability and a grid detour.
 
-A score's region of size K keeps the corners above one threshold for all queries, the one
-that keeps K corners per query on average: a fixed rule, as the planners' 0.5 is. The table
-prints the waypoint recall at each K. With `--plan`, the paper profile plans (20 seeds) on
-the named scores' regions of `--plan-size` corners per query, each paired with the label's
-runs. With `--label-plus` it also plans on the label with the corners its path grazes added
-(scripts/waypoint_bends.py's definition), and with as many corners 4-12 cells from the path
-added instead, drawn at random: the same number of corners, on the route or beside it.
+A score's region of size K keeps the corners at or above one threshold for all queries, the
+one that keeps K corners per query on average: a fixed rule, as the planners' 0.5 is. The
+table prints the waypoint recall at each K, with a bootstrap interval over the queries. With
+`--plan`, the paper profile plans (20 seeds) on the named scores' regions of `--plan-size`
+corners per query, each paired with the label's runs. With `--label-plus` it also plans on the
+label with the corners its path grazes added (scripts/waypoint_bends.py's definition), and
+with as many corners 4-12 cells from the path and over 6 from its ends added instead, drawn
+at random: the same number of corners, on the route or beside it; the two are also paired
+with each other.
 """
 import argparse
 import math
@@ -36,13 +39,16 @@ from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import dijkstra
 
 from city_queries import city_crop_queries
-from city_region_probe import distance_to_path, paired
+from city_region_probe import LABEL_RADIUS, distance_to_path, paired
 from waypoint_bends import grazed_corners
 
-SIZES = (55, 80, 110)  # corners per query: about the label's, 1.5 times it, the shipped model's
+SIZES = (55, 80, 110)  # corners per query: about the label's, 1.5 times it, twice it
 LAMBDA = 2.0  # cells; set from a first run on numpy seed 98707 (ranking-tune.md), not the reported seed
 SEEDS = range(20)
 BESIDE = (4.0, 12.0)  # cells from the LTA* path: near the route, not grazed
+BOOTSTRAP = 1000
+GRAZED = "label + the corners its path grazes"
+BESIDE_NAME = f"label + as many corners {BESIDE[0]:g}-{BESIDE[1]:g} cells from its path, away from its ends"
 METRICS = ("4-connected", "8-connected", "16-connected", "exact")
 MOVES = {
     "4-connected": [(1, 0), (0, 1), (-1, 0), (0, -1)],
@@ -111,29 +117,25 @@ def detours(prepared, start, goal, labels):
     return out
 
 
-def recall_at(scored, size, waypoint_count):
-    """The waypoint recall (of all `waypoint_count` LTA* waypoints; those that are not corners
-    are never kept) of the regions that keep `size` corners per query on average, and the
-    threshold that does."""
+def recall_at(scored, size, waypoint_counts, rng):
+    """The waypoint recall (of all LTA* waypoints, `waypoint_counts` per query; those that are
+    not corners are never kept) of the regions that keep the corners scoring at least the
+    threshold that keeps `size` corners per query on average, with a 95 % bootstrap interval
+    over the queries, and that threshold."""
     scores = np.concatenate([s for s, _ in scored])
-    threshold = np.sort(scores)[::-1][min(size * len(scored), len(scores) - 1)]
-    kept = sum(int(w[s > threshold].sum()) for s, w in scored)
-    return kept / waypoint_count, threshold
+    order = np.sort(scores)[::-1]
+    threshold = order[min(size * len(scored), len(order)) - 1]
+    kept = np.array([int(w[s >= threshold].sum()) for s, w in scored])
+    totals = np.asarray(waypoint_counts)
+    draws = rng.integers(0, len(kept), (BOOTSTRAP, len(kept)))
+    low, high = np.percentile(kept[draws].sum(axis=1) / totals[draws].sum(axis=1), [2.5, 97.5])
+    return kept.sum() / totals.sum(), (low, high), threshold
 
 
-def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--seed", type=int, required=True)
-    ap.add_argument("--queries", type=int, default=100)
-    ap.add_argument("--models", nargs="+", required=True)
-    ap.add_argument("--plan", nargs="*", default=[], help="scores to plan on at --plan-size")
-    ap.add_argument("--plan-size", type=int, default=SIZES[0])
-    ap.add_argument("--label-plus", action="store_true",
-                    help="also plan on the label plus the corners its path grazes, and plus as many beside it")
-    ap.add_argument("--lambda", dest="lam", type=float, nargs="+", default=[LAMBDA])
-    args = ap.parse_args()
-    sessions = [ort.InferenceSession(m, providers=["CPUExecutionProvider"]) for m in args.models]
-    queries, scores = [], {}
+def score_queries(args, sessions):
+    """Per query: (prepared map, start, goal, labels, scores by name, exact detours, whether
+    each corner is a waypoint)."""
+    queries = []
     for prepared, start, goal, labels in city_crop_queries(args.seed, args.queries):
         corners = prepared.corners
         cx, cy = corners[:, 0], corners[:, 1]
@@ -146,91 +148,135 @@ def main():
             out = session.run(None, {session.get_inputs()[0].name: encoded[None, :channels]})[0]
             probability[name] = out[0, 0][cy, cx]
         detour = detours(prepared, start, goal, labels)
-        row = {}
-        for name, p in probability.items():
-            row[f"{name}: p"] = p
+        scores = {f"{name}: p": p for name, p in probability.items()}
         for metric, d in detour.items():
-            # A smaller detour ranks higher; a network's probability breaks ties.
-            row[f"{metric} detour"] = -d + 1e-6 * probability[args.models[0]]
+            # A smaller detour ranks higher; the first model's probability breaks ties, which
+            # matters most for the 4-connected walk, whose staircases all tie at 0.
+            scores[f"{metric} detour"] = -d + 1e-6 * probability[args.models[0]]
         for name, p in probability.items():
             for metric in METRICS[:3]:
                 for lam in args.lam:
-                    row[f"{name}: p * exp(-{metric} detour / {lam:g})"] = p * np.exp(-detour[metric] / lam)
-        for key, value in row.items():
-            scores.setdefault(key, []).append((np.nan_to_num(value, neginf=-1e9), is_waypoint))
-        planned = {k: v for k, v in row.items() if k in args.plan}
-        queries.append((prepared, start, goal, labels, planned, detour["exact"]))
+                    scores[f"{name}: p * exp(-{metric} detour / {lam:g})"] = p * np.exp(-detour[metric] / lam)
+        # An unreachable corner (infinite detour) ranks last.
+        scores = {k: np.nan_to_num(v, nan=-1e9, neginf=-1e9) for k, v in scores.items()}
+        queries.append((prepared, start, goal, labels, scores, detour["exact"], is_waypoint))
         print(f"query {len(queries)}", file=sys.stderr)
+    return queries
 
-    n = len(queries)
-    waypoint_count = sum(len(q[3].waypoints) for q in queries)
-    corner_waypoints = sum(int(w.sum()) for _, w in next(iter(scores.values())))
-    print("# Ranking a city crop's corners: waypoint recall at fixed region sizes\n")
-    print(f"Regenerate: `.venv/bin/python scripts/corner_ranking.py --seed {args.seed} --queries {n} "
-          f"--models {' '.join(args.models)}" + (f" --plan {' '.join(repr(p) for p in args.plan)} "
-                                                 f"--plan-size {args.plan_size}" if args.plan else "")
-          + (" --label-plus" if args.label_plus else "")
-          + f" --lambda {' '.join(f'{lam:g}' for lam in args.lam)}"
-          + "` (the script's docstring says what it measures).\n")
-    print(f"{n} queries on 224 x 224 crops of Boston_0_256 and Paris_0_256 (numpy seed {args.seed}), "
-          f"{waypoint_count} LTA* waypoints, {corner_waypoints} of them convex corners; "
-          f"{statistics.fmean(len(q[0].corners) for q in queries):.0f} corners per crop. "
-          f"Detours in cells; LAMBDA = {LAMBDA:g} cells.\n")
-    print("| score | " + " | ".join(f"recall at {k} corners per query" for k in SIZES) + " |")
-    print("|---|" + "---|" * len(SIZES))
-    thresholds = {}
-    for key, scored in scores.items():
-        cells = []
-        for k in SIZES:
-            recall, threshold = recall_at(scored, k, waypoint_count)
-            cells.append(f"{recall:.3f}")
-            thresholds[(key, k)] = threshold
-        print(f"| {key} | " + " | ".join(cells) + " |")
 
-    if not args.plan and not args.label_plus:
-        return
-    print(f"\nThe paper profile on the regions of {args.plan_size} corners per query (seeds "
-          f"{SEEDS.start}-{SEEDS.stop - 1}), each as its mask, paired with the label's run of the "
-          "same query and seed (± the 95 % interval, the query as the unit):\n")
-    print("| region | corners per query | waypoint recall | success | difference from the label (points) |")
-    print("|---|---|---|---|---|")
-    rows = {"label": {"success": [], "corners": 0, "covered": 0}}
-    rng = np.random.default_rng(args.seed)
-    for prepared, start, goal, labels, planned, exact in queries:
+def plan_rows(args, queries, thresholds):
+    """The paper profile's success on each region per query, with the region's corners, the
+    waypoints it covers and its corners inside the label."""
+    rows = {}
+    rng = np.random.default_rng([args.seed, 1])  # not the query generator's stream
+    for prepared, start, goal, labels, scores, exact, _ in queries:
         corners = prepared.corners
         cx, cy = corners[:, 0], corners[:, 1]
         cells = np.rint(labels.waypoints).astype(int)
-        regions = {"label": labels.waypoint_mask.astype(bool)}
-        for key, value in planned.items():
-            region = np.zeros(prepared.planning.shape, bool)
-            keep = np.nan_to_num(value, neginf=-1e9) > thresholds[(key, args.plan_size)] \
-                if (key, args.plan_size) in thresholds else None
+        label = labels.waypoint_mask.astype(bool)
+        regions = {"label": label}
+        for key in args.plan:
+            region = np.zeros(label.shape, bool)
+            keep = scores[key] >= thresholds[key]
             region[cy[keep], cx[keep]] = True
             regions[key] = region
         if args.label_plus:
-            outside = ~regions["label"][cy, cx]
-            to_path = distance_to_path(corners.astype(float), labels.path)
+            points = corners.astype(float)
+            ends = np.array([start, goal], float)
+            away = np.min(np.linalg.norm(points[:, None] - ends[None], axis=2), axis=1) > LABEL_RADIUS
+            outside = ~label[cy, cx]
             grazed = np.nonzero(outside & grazed_corners(corners, labels, start, goal))[0]
-            beside = np.nonzero(outside & (to_path >= BESIDE[0]) & (to_path <= BESIDE[1]))[0]
+            to_path = distance_to_path(points, labels.path)
+            beside = np.nonzero(outside & away & (to_path >= BESIDE[0]) & (to_path <= BESIDE[1]))[0]
             beside = rng.choice(beside, min(len(grazed), len(beside)), replace=False)
-            for name, extra in (("label + the corners its path grazes", grazed),
-                                (f"label + as many corners {BESIDE[0]:g}-{BESIDE[1]:g} cells from its path", beside)):
-                region = regions["label"].copy()
+            for name, extra in ((GRAZED, grazed), (BESIDE_NAME, beside)):
+                region = label.copy()
                 region[cy[extra], cx[extra]] = True
                 regions[name] = region
         for key, region in regions.items():
             mask = region.astype(np.uint8)
             wins = sum(prepared.plan(start, goal, "convex-neural-rrt-star", s, profile="paper", mask=mask).success
                        for s in SEEDS)
-            row = rows.setdefault(key, {"success": [], "corners": 0, "covered": 0})
+            row = rows.setdefault(key, {"success": [], "corners": 0, "covered": 0, "in_label": 0})
             row["success"].append(wins / len(SEEDS))
             row["corners"] += int(region[cy, cx].sum())
+            row["in_label"] += int((region & label)[cy, cx].sum())
             row["covered"] += int(region[cells[:, 1], cells[:, 0]].sum())
-    total = sum(len(q[3].waypoints) for q in queries)
-    for key, row in rows.items():
-        diff = "-" if key == "label" else paired(row["success"], rows["label"]["success"])
-        print(f"| {key} | {row['corners'] / n:.1f} | {row['covered'] / total:.3f} | "
-              f"{100 * statistics.fmean(row['success']):.1f} % | {diff} |")
+    return rows
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--seed", type=int, required=True)
+    ap.add_argument("--queries", type=int, default=100)
+    ap.add_argument("--models", nargs="+", required=True)
+    ap.add_argument("--plan", nargs="*", default=[], help="scores to plan on at --plan-size")
+    ap.add_argument("--plan-size", type=int, default=SIZES[0])
+    ap.add_argument("--label-plus", action="store_true",
+                    help="also plan on the label plus the corners its path grazes, and plus as many beside it")
+    ap.add_argument("--lambda", dest="lam", type=float, nargs="+", default=[LAMBDA],
+                    help="detour scales (cells) of the products")
+    ap.add_argument("--out", required=True, help="the markdown file to write")
+    args = ap.parse_args()
+    sessions = [ort.InferenceSession(m, providers=["CPUExecutionProvider"]) for m in args.models]
+    queries = score_queries(args, sessions)
+    names = list(queries[0][4])
+    unknown = [key for key in args.plan if key not in names]
+    if unknown:
+        sys.exit(f"corner_ranking.py: no score named {unknown}; the scores are {names}")
+
+    n = len(queries)
+    waypoint_counts = [len(q[3].waypoints) for q in queries]
+    corner_waypoints = sum(int(q[6].sum()) for q in queries)
+    rng = np.random.default_rng([args.seed, 2])
+    lines = ["# Ranking a city crop's corners: waypoint recall at fixed region sizes\n"]
+    command = (f".venv/bin/python scripts/corner_ranking.py --seed {args.seed} --queries {n} "
+               f"--models {' '.join(args.models)}"
+               + (f" --plan {' '.join(repr(p) for p in args.plan)} --plan-size {args.plan_size}" if args.plan else "")
+               + (" --label-plus" if args.label_plus else "")
+               + f" --lambda {' '.join(f'{lam:g}' for lam in args.lam)} --out {args.out}")
+    lines.append(f"Regenerate: `{command}` (the script's docstring says what it measures and which "
+                 "scripts make the models).\n")
+    lines.append(f"{n} queries on 224 x 224 crops of Boston_0_256 and Paris_0_256 (numpy seed {args.seed}), "
+                 f"{sum(waypoint_counts)} LTA* waypoints, {corner_waypoints} of them convex corners; "
+                 f"{statistics.fmean(len(q[0].corners) for q in queries):.0f} corners per crop. "
+                 f"Detours in cells; products with lambda = {', '.join(f'{lam:g}' for lam in args.lam)} cells. "
+                 "Ties of a detour are broken by the first model's probability. Recall ± a 95 % "
+                 f"bootstrap interval over the queries ({BOOTSTRAP} resamples).\n")
+    sizes = sorted(set(SIZES) | {args.plan_size})
+    lines.append("| score | " + " | ".join(f"recall at {k} corners per query" for k in sizes) + " |")
+    lines.append("|---|" + "---|" * len(sizes))
+    thresholds = {}
+    for key in names:
+        scored = [(q[4][key], q[6]) for q in queries]
+        cells = []
+        for k in sizes:
+            recall, (low, high), threshold = recall_at(scored, k, waypoint_counts, rng)
+            cells.append(f"{recall:.3f} ({low:.3f}-{high:.3f})")
+            if k == args.plan_size:
+                thresholds[key] = threshold
+        lines.append(f"| {key} | " + " | ".join(cells) + " |")
+
+    if args.plan or args.label_plus:
+        rows = plan_rows(args, queries, thresholds)
+        lines.append(f"\nThe paper profile (seeds {SEEDS.start}-{SEEDS.stop - 1}) on each region as its "
+                     "mask, paired with the label's run of the same query and seed (± the 95 % "
+                     "interval, the query as the unit)"
+                     + (f"; the scores' regions keep {args.plan_size} corners per query" if args.plan else "")
+                     + ":\n")
+        lines.append("| region | corners per query | of them in the label | waypoint recall | success | "
+                     "difference from the label (points) |")
+        lines.append("|---|---|---|---|---|---|")
+        for key, row in rows.items():
+            diff = "-" if key == "label" else paired(row["success"], rows["label"]["success"])
+            lines.append(f"| {key} | {row['corners'] / n:.1f} | {row['in_label'] / n:.1f} | "
+                         f"{row['covered'] / sum(waypoint_counts):.3f} | "
+                         f"{100 * statistics.fmean(row['success']):.1f} % | {diff} |")
+        if args.label_plus:
+            lines.append(f"\nThe two added sets against each other, paired: {GRAZED} minus "
+                         f"{BESIDE_NAME}: {paired(rows[GRAZED]['success'], rows[BESIDE_NAME]['success'])} points.")
+    with open(args.out, "w") as f:
+        f.write("\n".join(lines) + "\n")
 
 
 if __name__ == "__main__":
