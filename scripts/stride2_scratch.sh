@@ -1,0 +1,63 @@
+#!/usr/bin/env bash
+# The stride-2 network of base 8 trained from scratch (docs/decisions.md, "A stride-2 network
+# from scratch"): the fifth model's data, loss and schedule (26 epochs, learning rate 10⁻³ for
+# 1–22 and 3·10⁻⁴ for 23–26, the corner term at weight 1, the walk channel from the first
+# epoch), exported at validation recall 0.98; its inference and load time; then it and the
+# fifth model on the tuning collection (for the choice), on 100 fresh city crops (numpy seed
+# 99303) and on a held-out sample of fresh seeds (94 000 upwards; for the report):
+#   scripts/stride2_scratch.sh [part1] [part2] [evaluate]      (all three when none is named)
+# Part 1 is about 80 minutes on 2 cores, part 2 about 15, the evaluation about 15, one run at
+# a time. The run's folder, training/runs/stride2-scratch, is committed after each part
+# (checkpoint.pt holds the weights, Adam's state, the random state and the history), so the
+# parts can run in different sessions. The fifth model comes from git history (commit
+# 42f7b7a), so the script reruns the same experiment after the shipped model changes.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+source scripts/pythons.sh   # py (PY) trains, cnrrt_py (CNRRT_PY) plans; both checked
+stages=${*:-part1 part2 evaluate}
+out=training/runs/stride2-scratch
+results=docs/results/stride2-scratch
+fifth=target/models/fifth-model
+mkdir -p $out $results/candidates
+cargo build --release -p cnrrt-bench -p cnrrt-cli   # the dataset's writer, the benchmarks
+source scripts/datasets.sh
+dataset_three_scales target/dataset
+common=(--data target/dataset --out $out --walk-channel --corner-weight 1 --recall-target 0.98)
+for stage in $stages; do
+    case $stage in
+    part1)
+        $py -u training/train.py "${common[@]}" --base 8 --stem-stride 2 --epochs 22 2>&1 | tee $out/part1.log ;;
+    part2)
+        $py -u training/train.py "${common[@]}" --resume $out/checkpoint.pt --lr 3e-4 --epochs 26 2>&1 | tee $out/part2.log
+        cp $out/guidance.json $results/candidates/stride2-scratch.json ;;
+    evaluate)
+        cargo bench -p cnrrt-predict --bench predict --no-run
+        mkdir -p $fifth
+        git show 42f7b7a:fixtures/models/guidance.onnx > $fifth/guidance.onnx
+        # Inference and load time, each model alone (criterion, as docs/model.md's table).
+        median() { python3 -c "import json,sys;print(f\"{json.load(open(sys.argv[1]))['median']['point_estimate']/1e6:.2f}\")" "$1"; }
+        {
+            echo "Regenerate: \`scripts/stride2_scratch.sh evaluate\`. Criterion medians of \`cargo bench -p cnrrt-predict --bench predict\`,"
+            echo "one model after the other on $(nproc) cores, commit $(git rev-parse --short HEAD)."
+            echo
+            echo "| model | predict_224 median (ms) | load median (ms) |"
+            echo "|---|---|---|"
+            for model in $fifth/guidance.onnx $out/guidance.onnx; do
+                CNRRT_BENCH_MODEL="$PWD/$model" cargo bench -q -p cnrrt-predict --bench predict -- \
+                    --warm-up-time 1 --measurement-time 5 --noplot > /dev/null 2>&1
+                echo "| \`$model\` | $(median target/criterion/predict_224/new/estimates.json) | $(median target/criterion/predictor_load/load_and_optimise/new/estimates.json) |"
+            done
+        } > $results/timings.md
+        models=$fifth/guidance.onnx,$out/guidance.onnx
+        target/release/cnrrt-bench guidance --models $models --seeds 5 --collection tune --frames squash \
+            --processes 2 --made-by scripts/stride2_scratch.sh --out $results/tune
+        $cnrrt_py scripts/city_models.py --seed 99303 $fifth/guidance.onnx $out/guidance.onnx > $results/city.md
+        target/release/cnrrt-bench gap --models $models --maps 200 --seeds 20 --first-seed 94000 \
+            --made-by scripts/stride2_scratch.sh --out $results
+        python3 scripts/pool_gap.py $results/gap.json --model $fifth/guidance.onnx \
+            --against $out/guidance.onnx > $results/paired.md ;;
+    *)
+        echo "stride2_scratch.sh: unknown stage '$stage'; expected part1, part2 or evaluate" >&2
+        exit 2 ;;
+    esac
+done
