@@ -18,6 +18,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/pythons.sh   # py (PY) trains, cnrrt_py (CNRRT_PY) plans; both checked
+source scripts/model_timings.sh
 cargo build --release -p cnrrt-bench -p cnrrt-cli
 cargo bench -p cnrrt-predict --bench predict --no-run
 source scripts/datasets.sh
@@ -35,20 +36,8 @@ $py training/train.py --data target/dataset --out $out --resume $fifth/checkpoin
 $py training/train.py --data target/dataset --out $out --resume $out/checkpoint.pt \
     --walk-channel --corner-weight 1 --lr 3e-4 --epochs 35 --recall-target 0.98 2>&1 | tee $out/part2.log
 cp $out/guidance.json $results/candidates/finer-stem.json
-# Inference and load time, each model alone (criterion, as docs/model.md's table).
-median() { python3 -c "import json,sys;print(f\"{json.load(open(sys.argv[1]))['median']['point_estimate']/1e6:.2f}\")" "$1"; }
-{
-    echo "Regenerate: \`scripts/finer_stem.sh\`. Criterion medians of \`cargo bench -p cnrrt-predict --bench predict\`,"
-    echo "one model after the other on $(nproc) cores, commit $(git rev-parse --short HEAD)."
-    echo
-    echo "| model | predict_224 median (ms) | load median (ms) |"
-    echo "|---|---|---|"
-    for model in $fifth/guidance.onnx $out/guidance.onnx; do
-        CNRRT_BENCH_MODEL="$PWD/$model" cargo bench -q -p cnrrt-predict --bench predict -- \
-            --warm-up-time 1 --measurement-time 5 --noplot > /dev/null 2>&1
-        echo "| \`$model\` | $(median target/criterion/predict_224/new/estimates.json) | $(median target/criterion/predictor_load/load_and_optimise/new/estimates.json) |"
-    done
-} > $results/timings.md
+# Inference and load time, each model alone.
+model_timings "scripts/finer_stem.sh" $fifth/guidance.onnx $out/guidance.onnx > $results/timings.md
 models=$fifth/guidance.onnx,$out/guidance.onnx
 target/release/cnrrt-bench guidance --models $models --seeds 5 --collection tune --frames squash \
     --processes 2 --made-by scripts/finer_stem.sh --out $results/tune

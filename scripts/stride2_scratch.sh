@@ -14,6 +14,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/pythons.sh   # py (PY) trains, cnrrt_py (CNRRT_PY) plans; both checked
+source scripts/model_timings.sh
 stages=${*:-part1 part2 evaluate}
 out=training/runs/stride2-scratch
 results=docs/results/stride2-scratch
@@ -34,20 +35,8 @@ for stage in $stages; do
         cargo bench -p cnrrt-predict --bench predict --no-run
         mkdir -p $fifth
         git show 42f7b7a:fixtures/models/guidance.onnx > $fifth/guidance.onnx
-        # Inference and load time, each model alone (criterion, as docs/model.md's table).
-        median() { python3 -c "import json,sys;print(f\"{json.load(open(sys.argv[1]))['median']['point_estimate']/1e6:.2f}\")" "$1"; }
-        {
-            echo "Regenerate: \`scripts/stride2_scratch.sh evaluate\`. Criterion medians of \`cargo bench -p cnrrt-predict --bench predict\`,"
-            echo "one model after the other on $(nproc) cores, commit $(git rev-parse --short HEAD)."
-            echo
-            echo "| model | predict_224 median (ms) | load median (ms) |"
-            echo "|---|---|---|"
-            for model in $fifth/guidance.onnx $out/guidance.onnx; do
-                CNRRT_BENCH_MODEL="$PWD/$model" cargo bench -q -p cnrrt-predict --bench predict -- \
-                    --warm-up-time 1 --measurement-time 5 --noplot > /dev/null 2>&1
-                echo "| \`$model\` | $(median target/criterion/predict_224/new/estimates.json) | $(median target/criterion/predictor_load/load_and_optimise/new/estimates.json) |"
-            done
-        } > $results/timings.md
+        # Inference and load time, each model alone.
+        model_timings "scripts/stride2_scratch.sh evaluate" $fifth/guidance.onnx $out/guidance.onnx > $results/timings.md
         models=$fifth/guidance.onnx,$out/guidance.onnx
         target/release/cnrrt-bench guidance --models $models --seeds 5 --collection tune --frames squash \
             --processes 2 --made-by scripts/stride2_scratch.sh --out $results/tune
