@@ -6,8 +6,8 @@
 # fifth model on the tuning collection (for the choice), on 100 fresh city crops (numpy seed
 # 99303) and on a held-out sample of fresh seeds (94 000 upwards; for the report):
 #   scripts/stride2_scratch.sh [part1] [part2] [evaluate]      (all three when none is named)
-# Part 1 is about 80 minutes on 2 cores, part 2 about 15, the evaluation about 15, one run at
-# a time. The run's folder, training/runs/stride2-scratch, is committed after each part
+# On 2 cores part 1 took 97 minutes (about 87 of them without other work beside it), part 2
+# 19 and the evaluation about 8, one run at a time. The run's folder, training/runs/stride2-scratch, is committed after each part
 # (checkpoint.pt holds the weights, Adam's state, the random state and the history), so the
 # parts can run in different sessions. The fifth model comes from git history (commit
 # 42f7b7a), so the script reruns the same experiment after the shipped model changes.
@@ -16,6 +16,12 @@ cd "$(dirname "$0")/.."
 source scripts/pythons.sh   # py (PY) trains, cnrrt_py (CNRRT_PY) plans; both checked
 source scripts/model_timings.sh
 stages=${*:-part1 part2 evaluate}
+for stage in $stages; do
+    case $stage in part1|part2|evaluate) ;; *)
+        echo "stride2_scratch.sh: unknown stage '$stage'; expected part1, part2 or evaluate" >&2
+        exit 2 ;;
+    esac
+done
 out=training/runs/stride2-scratch
 results=docs/results/stride2-scratch
 fifth=target/models/fifth-model
@@ -45,8 +51,5 @@ for stage in $stages; do
             --made-by scripts/stride2_scratch.sh --out $results
         python3 scripts/pool_gap.py $results/gap.json --model $fifth/guidance.onnx \
             --against $out/guidance.onnx > $results/paired.md ;;
-    *)
-        echo "stride2_scratch.sh: unknown stage '$stage'; expected part1, part2 or evaluate" >&2
-        exit 2 ;;
     esac
 done
