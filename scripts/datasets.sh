@@ -1,23 +1,24 @@
 # The two guidance datasets of docs/dataset.md, written once for the scripts that source this
-# file (after `cargo build --release -p cnrrt-cli`). Each writes its folder unless the
-# folder's index.json already records exactly these city files and it has walks.npy and
-# octile_walks.npy (a folder from before index.json named its cities, or before those files,
-# is written again).
-#   source scripts/datasets.sh; dataset_three_scales target/dataset
+# file (after `cargo build --release -p cnrrt-cli`), and the larger one of the more-data trial.
+# Each writes its folder unless the folder's index.json already records exactly these city
+# files and this number of maps and it has walks.npy and octile_walks.npy (a folder from before
+# index.json named its cities, or before those files, is written again).
+#   source scripts/datasets.sh; dataset_three_scales target/dataset [MAPS]
 cities_three_scales=fixtures/movingai/Berlin_0_256.map,fixtures/movingai/Berlin_0_512.map,fixtures/movingai/Berlin_0_1024.map
 
-write_dataset() { # folder, city files (comma-separated)
-    local want names
-    want=$(tr ',' '\n' <<<"$2" | xargs -n1 basename | paste -sd, -)
-    names=$(python3 -c 'import json,sys; print(",".join(json.load(open(sys.argv[1])).get("cities") or []))' \
+write_dataset() { # folder, city files (comma-separated), maps (2500 unless given)
+    local want names maps=${3:-2500}
+    want="$(tr ',' '\n' <<<"$2" | xargs -n1 basename | paste -sd, -) $maps"
+    names=$(python3 -c 'import json,sys; i=json.load(open(sys.argv[1])); print(",".join(i.get("cities") or []), i["maps"])' \
         "$1/index.json" 2>/dev/null || true)
     # A folder written before walks.npy or octile_walks.npy existed is written again (the
     # walk-channel models read them).
     [ -f "$1/walks.npy" ] && [ -f "$1/octile_walks.npy" ] || names=
-    [ "$names" = "$want" ] || target/release/cnrrt dataset --out "$1" --maps 2500 --pairs 10 \
+    [ "$names" = "$want" ] || target/release/cnrrt dataset --out "$1" --maps "$maps" --pairs 10 \
         --families thin-walls,maze,curved,rooms,city-crop --cities "$2"
 }
-# The shipped model's dataset: Berlin crops at 256, 512 and 1024 cells a side.
-dataset_three_scales() { write_dataset "$1" "$cities_three_scales"; }
+# The shipped model's dataset: Berlin crops at 256, 512 and 1024 cells a side (2500 maps;
+# more when MAPS is given: map i has seed 10000 + i, so the first 2500 are the same).
+dataset_three_scales() { write_dataset "$1" "$cities_three_scales" "${2:-2500}"; }
 # The earlier dataset (the shipped network's epochs 1–12, the candidate architectures).
 dataset_berlin_1024() { write_dataset "$1" fixtures/movingai/Berlin_0_1024.map; }

@@ -1,0 +1,62 @@
+#!/usr/bin/env bash
+# More data (docs/decisions.md, "More data: the paper's 40 000 samples"): the shipped dataset's
+# generator run for 4000 maps instead of 2500 (39 989 samples, about the paper's 40 000; map i
+# has seed 10000 + i, so the first 2500 maps are the shipped model's), and the fifth model
+# trained on it for six more epochs (27–32) at its last learning rate, 3·10⁻⁴, with its loss
+# (the corner term at weight 1, the walk channel), exported at validation recall 0.98. The
+# control is stop 28's `epochs-30` run: the same model four more epochs on the 2500 maps
+# (docs/results/gap-wide). Then its inference and load time, and it and the fifth model on the
+# tuning collection (for the choice), on 100 fresh city crops (numpy seed 99505) and on a
+# held-out sample of fresh seeds (92 000 upwards; for the report):
+#   scripts/more_data.sh [train] [evaluate]      (both when none is named)
+# On 2 cores the dataset takes about 3 minutes, training about 35 and the evaluation about 8,
+# one run at a time. The run's folder, training/runs/more-data, is committed after training
+# (checkpoint.pt holds the weights, Adam's state, the random state and the history). The fifth
+# model comes from git history (commit 42f7b7a), so the script reruns the same experiment after
+# the shipped model changes.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+source scripts/pythons.sh   # py (PY) trains, cnrrt_py (CNRRT_PY) plans; both checked
+source scripts/model_timings.sh
+stages=${*:-train evaluate}
+for stage in $stages; do
+    case $stage in train|evaluate) ;; *)
+        echo "more_data.sh: unknown stage '$stage'; expected train or evaluate" >&2
+        exit 2 ;;
+    esac
+done
+out=training/runs/more-data
+results=docs/results/more-data
+fifth=target/models/fifth-model
+data=target/dataset-40k
+mkdir -p $out $results/candidates $fifth
+cargo build --release -p cnrrt-bench -p cnrrt-cli   # the dataset's writer, the benchmarks
+source scripts/datasets.sh
+dataset_three_scales $data 4000
+git show 42f7b7a:fixtures/models/guidance.onnx > $fifth/guidance.onnx
+for stage in $stages; do
+    case $stage in
+    train)
+        git show 42f7b7a:fixtures/models/checkpoint.pt > $fifth/checkpoint.pt
+        $py -u training/train.py --data $data --out $out --resume $fifth/checkpoint.pt --walk-channel \
+            --corner-weight 1 --lr 3e-4 --epochs 32 --recall-target 0.98 2>&1 | tee $out/train.log
+        cp $out/guidance.json $results/candidates/more-data.json
+        # The fifth model's card on the same splits (no epoch trained: calibrated on the larger
+        # validation split and measured on its test split), so the two cards compare.
+        $py -u training/train.py --data $data --out target/candidates/fifth-40k --resume $fifth/checkpoint.pt \
+            --walk-channel --corner-weight 1 --epochs 26 --recall-target 0.98 2>&1 | tail -2
+        cp target/candidates/fifth-40k/guidance.json $results/candidates/fifth-on-40k-splits.json ;;
+    evaluate)
+        cargo bench -p cnrrt-predict --bench predict --no-run
+        # Inference and load time, each model alone.
+        model_timings "scripts/more_data.sh evaluate" $fifth/guidance.onnx $out/guidance.onnx > $results/timings.md
+        models=$fifth/guidance.onnx,$out/guidance.onnx
+        target/release/cnrrt-bench guidance --models $models --seeds 5 --collection tune --frames squash \
+            --processes 2 --made-by scripts/more_data.sh --out $results/tune
+        $cnrrt_py scripts/city_models.py --seed 99505 $fifth/guidance.onnx $out/guidance.onnx > $results/city.md
+        target/release/cnrrt-bench gap --models $models --maps 200 --seeds 20 --first-seed 92000 \
+            --made-by scripts/more_data.sh --out $results
+        python3 scripts/pool_gap.py $results/gap.json --model $fifth/guidance.onnx \
+            --against $out/guidance.onnx > $results/paired.md ;;
+    esac
+done
