@@ -7,7 +7,8 @@ the same queries and seeds.
 The queries of scripts/city_queries.py from the given numpy seed. Per model: the convex
 corners in its region and the grazed ones among them (scripts/waypoint_bends.py's
 definition), its waypoint recall, its success, and the paired differences, each ± the 95 %
-interval with the query as the unit. Prints a markdown table.
+interval with the query as the unit. Prints a markdown table; with --by-city, one table for
+each city after it (the queries alternate Boston and Paris).
 """
 import argparse
 import statistics
@@ -15,7 +16,7 @@ import statistics
 import numpy as np
 import cnrrt
 
-from city_queries import city_crop_queries
+from city_queries import CITIES, city_crop_queries
 from city_region_probe import paired
 from waypoint_bends import grazed_corners
 
@@ -26,14 +27,18 @@ def main():
     ap.add_argument("--seed", type=int, required=True)
     ap.add_argument("--queries", type=int, default=100)
     ap.add_argument("--seeds", type=int, default=20)
+    ap.add_argument("--by-city", action="store_true", help="also one table per city")
     args = ap.parse_args()
     models = [cnrrt.Model(path) for path in args.models]
     names = ["label"] + args.models
-    rows = {n: {"success": [], "corners": 0, "grazed": 0, "covered": 0} for n in names}
-    waypoints = 0
-    for prepared, start, goal, labels in city_crop_queries(args.seed, args.queries):
+    # One entry per query and region: its success share, corners, grazed corners, covered
+    # waypoints; and per query its city and number of waypoints.
+    rows = {n: {"success": [], "corners": [], "grazed": [], "covered": []} for n in names}
+    cities, waypoints = [], []
+    for k, (prepared, start, goal, labels) in enumerate(city_crop_queries(args.seed, args.queries)):
         cells = np.rint(labels.waypoints).astype(int)
-        waypoints += len(cells)
+        cities.append(CITIES[k % 2])
+        waypoints.append(len(cells))
         corners = prepared.corners
         cx, cy = corners[:, 0], corners[:, 1]
         grazed = grazed_corners(corners, labels, start, goal)
@@ -47,21 +52,33 @@ def main():
                        for s in range(args.seeds))
             row = rows[name]
             row["success"].append(wins / args.seeds)
-            row["corners"] += int(region[cy, cx].sum())
-            row["grazed"] += int((region[cy, cx] & grazed).sum())
-            row["covered"] += int(region[cells[:, 1], cells[:, 0]].sum())
-    q = args.queries
-    print(f"{q} city-crop queries (numpy seed {args.seed}), {waypoints} LTA* waypoints, paper profile, "
-          f"seeds 0-{args.seeds - 1}; each region given as the mask.\n")
+            row["corners"].append(int(region[cy, cx].sum()))
+            row["grazed"].append(int((region[cy, cx] & grazed).sum()))
+            row["covered"].append(int(region[cells[:, 1], cells[:, 0]].sum()))
+    print(f"{args.queries} city-crop queries (numpy seed {args.seed}), {sum(waypoints)} LTA* waypoints, "
+          f"paper profile, seeds 0-{args.seeds - 1}; each region given as the mask.\n")
+    table(names, rows, range(args.queries), waypoints)
+    for city in CITIES if args.by_city else ():
+        keep = [k for k, c in enumerate(cities) if c == city]
+        print(f"\n{city} alone: {len(keep)} queries, {sum(waypoints[k] for k in keep)} LTA* waypoints.\n")
+        table(names, rows, keep, waypoints)
+
+
+def table(names, rows, keep, waypoints):
+    """Prints the markdown table of the queries numbered in `keep`."""
+    keep = list(keep)
+    q, total = len(keep), sum(waypoints[k] for k in keep)
+    pick = lambda name, key: [rows[name][key][k] for k in keep]
     print("| region | corners per query | of them grazed | waypoint recall | success | "
           "difference from the label (points) | difference from the first model (points) |")
     print("|---|---|---|---|---|---|---|")
     for name in names:
-        row = rows[name]
-        vs_label = "-" if name == "label" else paired(row["success"], rows["label"]["success"])
-        vs_first = "-" if name in ("label", names[1]) else paired(row["success"], rows[names[1]]["success"])
-        print(f"| {name} | {row['corners'] / q:.1f} | {row['grazed'] / q:.1f} | {row['covered'] / waypoints:.3f} | "
-              f"{100 * statistics.fmean(row['success']):.1f} % | {vs_label} | {vs_first} |")
+        success = pick(name, "success")
+        vs_label = "-" if name == "label" else paired(success, pick("label", "success"))
+        vs_first = "-" if name in ("label", names[1]) else paired(success, pick(names[1], "success"))
+        print(f"| {name} | {sum(pick(name, 'corners')) / q:.1f} | {sum(pick(name, 'grazed')) / q:.1f} | "
+              f"{sum(pick(name, 'covered')) / total:.3f} | {100 * statistics.fmean(success):.1f} % | "
+              f"{vs_label} | {vs_first} |")
 
 
 if __name__ == "__main__":

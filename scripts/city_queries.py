@@ -8,11 +8,13 @@ import math
 import numpy as np
 import cnrrt
 
+CITIES = ("Boston", "Paris")  # the queries alternate them, in this order
+
 
 def city_crop_queries(seed: int, count: int):
     """Yields `count` tuples (prepared map, start, goal, LTA* labels)."""
     rng = np.random.default_rng(seed)
-    cities = [cnrrt.load_map(f"fixtures/movingai/{c}_0_256.map") for c in ("Boston", "Paris")]
+    cities = [cnrrt.load_map(f"fixtures/movingai/{c}_0_256.map") for c in CITIES]
     done = 0
     while done < count:
         city = cities[done % 2]

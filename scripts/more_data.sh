@@ -7,7 +7,8 @@
 # control is stop 28's `epochs-30` run: the same model four more epochs on the 2500 maps
 # (docs/results/gap-wide). Then its inference and load time, and it and the fifth model on the
 # tuning collection (for the choice), on 100 fresh city crops (numpy seed 99505) and on a
-# held-out sample of fresh seeds (92 000 upwards; for the report):
+# held-out sample of fresh seeds (92 000 upwards; for the report); last, the fifth model's gap
+# pooled over its five held-out samples:
 #   scripts/more_data.sh [train] [evaluate]      (both when none is named)
 # On 2 cores the dataset takes about 3 minutes, training about 35 and the evaluation about 8,
 # one run at a time. The run's folder, training/runs/more-data, is committed after training
@@ -53,10 +54,15 @@ for stage in $stages; do
         models=$fifth/guidance.onnx,$out/guidance.onnx
         target/release/cnrrt-bench guidance --models $models --seeds 5 --collection tune --frames squash \
             --processes 2 --made-by scripts/more_data.sh --out $results/tune
-        $cnrrt_py scripts/city_models.py --seed 99505 $fifth/guidance.onnx $out/guidance.onnx > $results/city.md
+        $cnrrt_py scripts/city_models.py --by-city --seed 99505 $fifth/guidance.onnx $out/guidance.onnx > $results/city.md
         target/release/cnrrt-bench gap --models $models --maps 200 --seeds 20 --first-seed 92000 \
             --made-by scripts/more_data.sh --out $results
         python3 scripts/pool_gap.py $results/gap.json --model $fifth/guidance.onnx \
-            --against $out/guidance.onnx > $results/paired.md ;;
+            --against $out/guidance.onnx > $results/paired.md
+        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        python3 scripts/pool_gap.py docs/results/gap-wide/gap.json docs/results/octile-walk/gap.json \
+            docs/results/finer-stem/gap.json docs/results/stride2-scratch/gap.json $results/gap.json \
+            --model fixtures/models/guidance.onnx --model $fifth/guidance.onnx --model $fifth/guidance.onnx \
+            --model $fifth/guidance.onnx --model $fifth/guidance.onnx > $results/pooled.md ;;
     esac
 done
