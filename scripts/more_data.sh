@@ -18,7 +18,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/pythons.sh   # py (PY) trains, cnrrt_py (CNRRT_PY) plans; both checked
-source scripts/model_timings.sh
+source scripts/fifth_comparison.sh   # fifth_model, compare_with_fifth
 stages=${*:-train evaluate}
 for stage in $stages; do
     case $stage in train|evaluate) ;; *)
@@ -28,17 +28,15 @@ for stage in $stages; do
 done
 out=training/runs/more-data
 results=docs/results/more-data
-fifth=target/models/fifth-model
 data=target/dataset-40k
-mkdir -p $out $results/candidates $fifth
+mkdir -p $out $results/candidates
 cargo build --release -p cnrrt-bench -p cnrrt-cli   # the dataset's writer, the benchmarks
 source scripts/datasets.sh
 dataset_three_scales $data 4000
-git show 42f7b7a:fixtures/models/guidance.onnx > $fifth/guidance.onnx
+fifth_model
 for stage in $stages; do
     case $stage in
     train)
-        git show 42f7b7a:fixtures/models/checkpoint.pt > $fifth/checkpoint.pt
         $py -u training/train.py --data $data --out $out --resume $fifth/checkpoint.pt --walk-channel \
             --corner-weight 1 --lr 3e-4 --epochs 32 --recall-target 0.98 2>&1 | tee $out/train.log
         cp $out/guidance.json $results/candidates/more-data.json
@@ -48,17 +46,7 @@ for stage in $stages; do
             --walk-channel --corner-weight 1 --epochs 26 --recall-target 0.98 2>&1 | tail -2
         cp target/candidates/fifth-40k/guidance.json $results/candidates/fifth-on-40k-splits.json ;;
     evaluate)
-        cargo bench -p cnrrt-predict --bench predict --no-run
-        # Inference and load time, each model alone.
-        model_timings "scripts/more_data.sh evaluate" $fifth/guidance.onnx $out/guidance.onnx > $results/timings.md
-        models=$fifth/guidance.onnx,$out/guidance.onnx
-        target/release/cnrrt-bench guidance --models $models --seeds 5 --collection tune --frames squash \
-            --processes 2 --made-by scripts/more_data.sh --out $results/tune
-        $cnrrt_py scripts/city_models.py --by-city --seed 99505 $fifth/guidance.onnx $out/guidance.onnx > $results/city.md
-        target/release/cnrrt-bench gap --models $models --maps 200 --seeds 20 --first-seed 92000 \
-            --made-by scripts/more_data.sh --out $results
-        python3 scripts/pool_gap.py $results/gap.json --model $fifth/guidance.onnx \
-            --against $out/guidance.onnx > $results/paired.md
+        compare_with_fifth $results 99505 92000 scripts/more_data.sh $out/guidance.onnx
         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
         python3 scripts/pool_gap.py docs/results/gap-wide/gap.json docs/results/octile-walk/gap.json \
             docs/results/finer-stem/gap.json docs/results/stride2-scratch/gap.json $results/gap.json \

@@ -14,7 +14,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/pythons.sh   # py (PY) trains, cnrrt_py (CNRRT_PY) plans; both checked
-source scripts/model_timings.sh
+source scripts/fifth_comparison.sh   # compare_with_fifth
 stages=${*:-part1 part2 evaluate}
 for stage in $stages; do
     case $stage in part1|part2|evaluate) ;; *)
@@ -24,7 +24,6 @@ for stage in $stages; do
 done
 out=training/runs/stride2-scratch
 results=docs/results/stride2-scratch
-fifth=target/models/fifth-model
 mkdir -p $out $results/candidates
 cargo build --release -p cnrrt-bench -p cnrrt-cli   # the dataset's writer, the benchmarks
 source scripts/datasets.sh
@@ -38,18 +37,6 @@ for stage in $stages; do
         $py -u training/train.py "${common[@]}" --resume $out/checkpoint.pt --lr 3e-4 --epochs 26 2>&1 | tee $out/part2.log
         cp $out/guidance.json $results/candidates/stride2-scratch.json ;;
     evaluate)
-        cargo bench -p cnrrt-predict --bench predict --no-run
-        mkdir -p $fifth
-        git show 42f7b7a:fixtures/models/guidance.onnx > $fifth/guidance.onnx
-        # Inference and load time, each model alone.
-        model_timings "scripts/stride2_scratch.sh evaluate" $fifth/guidance.onnx $out/guidance.onnx > $results/timings.md
-        models=$fifth/guidance.onnx,$out/guidance.onnx
-        target/release/cnrrt-bench guidance --models $models --seeds 5 --collection tune --frames squash \
-            --processes 2 --made-by scripts/stride2_scratch.sh --out $results/tune
-        $cnrrt_py scripts/city_models.py --seed 99303 $fifth/guidance.onnx $out/guidance.onnx > $results/city.md
-        target/release/cnrrt-bench gap --models $models --maps 200 --seeds 20 --first-seed 94000 \
-            --made-by scripts/stride2_scratch.sh --out $results
-        python3 scripts/pool_gap.py $results/gap.json --model $fifth/guidance.onnx \
-            --against $out/guidance.onnx > $results/paired.md ;;
+        compare_with_fifth $results 99303 94000 scripts/stride2_scratch.sh $out/guidance.onnx ;;
     esac
 done

@@ -191,6 +191,20 @@ def export(net, out: Path, data: Dataset, offset):
     return path, max_diff
 
 
+def oversampled(train_idx, data, spec, ap):
+    """`train_idx` with each sample of the map kind `spec` names (KIND=K) repeated K times, so
+    an epoch draws it K times; the class weights are then those of the drawn mix."""
+    kind, _, times = spec.partition("=")
+    if not times.isdigit() or int(times) < 1:
+        ap.error(f"--oversample {spec}: expected KIND=K with K a whole number of at least 1, e.g. city-crop=3")
+    known = sorted({k for k in data.kind[train_idx] if k is not None})
+    if kind not in known:
+        ap.error(f"--oversample {spec}: the dataset has no training maps of kind '{kind}'; it has {', '.join(known) or 'no recorded kinds'}")
+    chosen = train_idx[data.kind[train_idx] == kind]
+    print(f"oversample: {len(chosen)} training samples of kind {kind} drawn {times} times an epoch", flush=True)
+    return np.concatenate([train_idx] + [chosen] * (int(times) - 1))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--data", type=Path, default=Path("target/dataset"))
@@ -219,6 +233,9 @@ def main():
                     help="continue a stride-4 checkpoint as the stride-2 network of half its base: its levels become levels 1-4, "
                     "the new full-resolution level, stem and head start fresh, Adam starts afresh at --lr or 1e-3, not the checkpoint's rate "
                     "(docs/decisions.md, \"A finer stem\")")
+    ap.add_argument("--oversample", default=None, metavar="KIND=K",
+                    help="draw each training sample of this map kind (a family such as city-crop, or a density) K times an epoch "
+                    "(docs/decisions.md, \"City crops drawn three times\")")
     ap.add_argument("--max-minutes", type=float, default=0, help="stop after the epoch that ends past this (0: no limit)")
     ap.add_argument("--lr", type=float, default=None,
                     help="Adam's learning rate (default: 1e-3, the paper's; a resumed part keeps its checkpoint's)")
@@ -251,10 +268,14 @@ def main():
     train_idx, val_idx, test_idx = (data.indices(s) for s in ("train", "val", "test"))
     if args.limit:
         train_idx = train_idx[: args.limit]
+    train_samples = len(train_idx)  # before oversampling: the draws of an epoch are len(train_idx)
+    if args.oversample:
+        train_idx = oversampled(train_idx, data, args.oversample, ap)
     pos = data.targets[train_idx].mean(axis=(0, 2, 3), dtype=np.float64)
     pos_weight = torch.tensor(np.sqrt((1 - pos) / pos), dtype=torch.float32)
     print(
-        f"dataset {args.data}: {len(train_idx)} train / {len(val_idx)} val / {len(test_idx)} test samples; "
+        f"dataset {args.data}: {train_samples} train / {len(val_idx)} val / {len(test_idx)} test samples "
+        f"({len(train_idx)} draws an epoch); "
         f"positive share waypoint {pos[0]:.4f}, path {pos[1]:.4f}; pos_weight {pos_weight.tolist()}",
         flush=True,
     )
@@ -419,7 +440,10 @@ def main():
             "path": str(args.data),
             "maps": data.index["maps"],
             "samples": data.index["samples"],
-            "train_samples": int(len(train_idx)),
+            "train_samples": int(train_samples),
+            # Each epoch's draws: the training samples, those of --oversample's kind K times.
+            "train_draws": int(len(train_idx)),
+            "oversample": args.oversample,
             "val_samples": int(len(val_idx)),
             "test_samples": int(len(test_idx)),
             "first_seed": data.index["first_seed"],

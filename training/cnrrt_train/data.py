@@ -59,6 +59,10 @@ class Dataset:
         self.waypoints = [cells[bounds[i] : bounds[i + 1], 1:] for i in range(len(self.samples))]
         split_of_map = {m: name for name, ms in self.index["splits"].items() for m in ms}
         self.split = np.array([split_of_map[int(s[0])] for s in self.samples])
+        # Each sample's map kind: its family, or for the generator's polygon maps its density
+        # (an index without map_list, from before it was written, gives None).
+        kinds = [m.get("family") or m.get("density") for m in self.index.get("map_list") or []]
+        self.kind = np.array([kinds[int(s[0])] if kinds else None for s in self.samples], dtype=object)
         yy, xx = np.mgrid[0:h, 0:w]
         self._yy, self._xx = yy, xx
         check = np.load(root / "encoding_check.npy")

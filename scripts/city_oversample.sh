@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# City crops drawn three times (docs/decisions.md, "City crops drawn three times"): the
+# more-data trial (scripts/more_data.sh: the fifth model, six more epochs 27–32 at 3·10⁻⁴ on
+# the 4000-map dataset, its loss, exported at validation recall 0.98) with one change: each
+# epoch draws every training sample of a city-crop map three times (`train.py --oversample
+# city-crop=3`), so the crops are 3/10 of the draws instead of 1/8. The more-data model is the
+# control. Then the three models (the fifth, the control, this one) on the tuning collection
+# and on 100 fresh city crops (numpy seed 99707; for the choice) and on a held-out sample of
+# fresh seeds (92 500 upwards; for the report):
+#   scripts/city_oversample.sh [train] [evaluate]      (both when none is named)
+# On 2 cores training takes about 37 minutes and the evaluation about 8, one run at a time;
+# the control's run folder must be there (committed: training/runs/more-data). The run's
+# folder, training/runs/city-oversample, is committed after training.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+source scripts/pythons.sh   # py (PY) trains, cnrrt_py (CNRRT_PY) plans; both checked
+source scripts/fifth_comparison.sh   # fifth_model, compare_with_fifth
+stages=${*:-train evaluate}
+for stage in $stages; do
+    case $stage in train|evaluate) ;; *)
+        echo "city_oversample.sh: unknown stage '$stage'; expected train or evaluate" >&2
+        exit 2 ;;
+    esac
+done
+out=training/runs/city-oversample
+control=training/runs/more-data
+results=docs/results/city-oversample
+data=target/dataset-40k
+mkdir -p $out $results/candidates
+cargo build --release -p cnrrt-bench -p cnrrt-cli   # the dataset's writer, the benchmarks
+source scripts/datasets.sh
+dataset_three_scales $data 4000
+fifth_model
+for stage in $stages; do
+    case $stage in
+    train)
+        $py -u training/train.py --data $data --out $out --resume $fifth/checkpoint.pt --walk-channel \
+            --corner-weight 1 --lr 3e-4 --epochs 32 --recall-target 0.98 --oversample city-crop=3 2>&1 | tee $out/train.log
+        cp $out/guidance.json $results/candidates/city-oversample.json ;;
+    evaluate)
+        compare_with_fifth $results 99707 92500 scripts/city_oversample.sh $control/guidance.onnx $out/guidance.onnx ;;
+    esac
+done
