@@ -6,7 +6,8 @@
 # city-crop=3`), so the crops are 3/10 of the draws instead of 1/8. The more-data model is the
 # control. Then the three models (the fifth, the control, this one) on the tuning collection
 # and on 100 fresh city crops (numpy seed 99707; for the choice) and on a held-out sample of
-# fresh seeds (92 500 upwards; for the report):
+# fresh seeds (92 500 upwards; for the report); last, the fifth model's gap pooled over its six
+# held-out samples:
 #   scripts/city_oversample.sh [train] [evaluate]      (both when none is named)
 # On 2 cores training takes about 37 minutes and the evaluation about 8, one run at a time;
 # the control's run folder must be there (committed: training/runs/more-data). The run's
@@ -38,6 +39,8 @@ for stage in $stages; do
             --corner-weight 1 --lr 3e-4 --epochs 32 --recall-target 0.98 --oversample city-crop=3 2>&1 | tee $out/train.log
         cp $out/guidance.json $results/candidates/city-oversample.json ;;
     evaluate)
-        compare_with_fifth $results 99707 92500 scripts/city_oversample.sh $control/guidance.onnx $out/guidance.onnx ;;
+        compare_with_fifth $results 99707 92500 scripts/city_oversample.sh $control/guidance.onnx $out/guidance.onnx
+        # The fifth model's gap pooled over its six held-out samples (1200 maps per set).
+        pool_fifth "${fifth_samples[@]}" docs/results/more-data/gap.json $results/gap.json > $results/pooled.md ;;
     esac
 done

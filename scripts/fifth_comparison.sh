@@ -39,3 +39,20 @@ compare_with_fifth() {
             --against "$candidate" > "$results/paired-with-$(basename "$(dirname "$control")").md"
     done
 }
+# pool_fifth SAMPLE... prints the fifth model's gap pooled over the held-out samples (gap.json
+# files of `cnrrt-bench gap`): the first, docs/results/gap-wide's, ran it as the shipped
+# fixtures/models/guidance.onnx, every later one as $fifth/guidance.onnx.
+pool_fifth() {
+    local sample models=()
+    for sample in "$@"; do
+        case $sample in
+        docs/results/gap-wide/gap.json) models+=(--model fixtures/models/guidance.onnx) ;;
+        *) models+=(--model target/models/fifth-model/guidance.onnx) ;;
+        esac
+    done
+    python3 scripts/pool_gap.py "$@" "${models[@]}"
+}
+# The fifth model's held-out samples before stop 36 (seeds 90 000, 93 000, 95 000 and 94 000
+# upwards, 200 maps per set each).
+fifth_samples=(docs/results/gap-wide/gap.json docs/results/octile-walk/gap.json
+    docs/results/finer-stem/gap.json docs/results/stride2-scratch/gap.json)

@@ -1,56 +1,7044 @@
-#!/usr/bin/env bash
-# More data (docs/decisions.md, "More data: the paper's 40 000 samples"): the shipped dataset's
-# generator run for 4000 maps instead of 2500 (39 989 samples, about the paper's 40 000; map i
-# has seed 10000 + i, so the first 2500 maps are the shipped model's), and the fifth model
-# trained on it for six more epochs (27–32) at its last learning rate, 3·10⁻⁴, with its loss
-# (the corner term at weight 1, the walk channel), exported at validation recall 0.98. The
-# control is stop 28's `epochs-30` run: the same model four more epochs on the 2500 maps
-# (docs/results/gap-wide). Then its inference and load time, and it and the fifth model on the
-# tuning collection (for the choice), on 100 fresh city crops (numpy seed 99505) and on a
-# held-out sample of fresh seeds (92 000 upwards; for the report); last, the fifth model's gap
-# pooled over its five held-out samples:
-#   scripts/more_data.sh [train] [evaluate]      (both when none is named)
-# On 2 cores the dataset takes about 3 minutes, training about 35 and the evaluation about 8,
-# one run at a time. The run's folder, training/runs/more-data, is committed after training
-# (checkpoint.pt holds the weights, Adam's state, the random state and the history). The fifth
-# model comes from git history (commit 42f7b7a), so the script reruns the same experiment after
-# the shipped model changes.
-set -euo pipefail
-cd "$(dirname "$0")/.."
-source scripts/pythons.sh   # py (PY) trains, cnrrt_py (CNRRT_PY) plans; both checked
-source scripts/fifth_comparison.sh   # fifth_model, compare_with_fifth
-stages=${*:-train evaluate}
-for stage in $stages; do
-    case $stage in train|evaluate) ;; *)
-        echo "more_data.sh: unknown stage '$stage'; expected train or evaluate" >&2
-        exit 2 ;;
-    esac
-done
-out=training/runs/more-data
-results=docs/results/more-data
-data=target/dataset-40k
-mkdir -p $out $results/candidates
-cargo build --release -p cnrrt-bench -p cnrrt-cli   # the dataset's writer, the benchmarks
-source scripts/datasets.sh
-dataset_three_scales $data 4000
-fifth_model
-for stage in $stages; do
-    case $stage in
-    train)
-        $py -u training/train.py --data $data --out $out --resume $fifth/checkpoint.pt --walk-channel \
-            --corner-weight 1 --lr 3e-4 --epochs 32 --recall-target 0.98 2>&1 | tee $out/train.log
-        cp $out/guidance.json $results/candidates/more-data.json
-        # The fifth model's card on the same splits (no epoch trained: calibrated on the larger
-        # validation split and measured on its test split), so the two cards compare.
-        $py -u training/train.py --data $data --out target/candidates/fifth-40k --resume $fifth/checkpoint.pt \
-            --walk-channel --corner-weight 1 --epochs 26 --recall-target 0.98 2>&1 | tail -2
-        cp target/candidates/fifth-40k/guidance.json $results/candidates/fifth-on-40k-splits.json ;;
-    evaluate)
-        compare_with_fifth $results 99505 92000 scripts/more_data.sh $out/guidance.onnx
         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
-        python3 scripts/pool_gap.py docs/results/gap-wide/gap.json docs/results/octile-walk/gap.json \
-            docs/results/finer-stem/gap.json docs/results/stride2-scratch/gap.json $results/gap.json \
-            --model fixtures/models/guidance.onnx --model $fifth/guidance.onnx --model $fifth/guidance.onnx \
-            --model $fifth/guidance.onnx --model $fifth/guidance.onnx > $results/pooled.md ;;
-    esac
-done
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+#        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+!        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+/        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+/        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+b        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+/        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+v        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+b        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+
+        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+#        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+M        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+(        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+/        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+.        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+,        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+"        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+M        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+:        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+'        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+4        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+0        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+0        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+0        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+0        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+"        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+)        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+:        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+'        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+
+        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+#        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+g        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+4        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+0        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+0        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+0        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+2        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+5        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+0        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+0        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+(        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+3        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+9        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+9        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+8        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+9        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+,        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+b        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+'        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+4        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+0        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+0        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+0        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+0        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+;        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+
+        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+#        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+1        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+0        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+0        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+0        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+0        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
++        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+,        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+2        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+5        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+0        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+0        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+'        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+)        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+,        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+
+        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+#        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+x        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+(        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+2        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+7        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+–        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+3        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+2        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+)        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+g        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+,        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+3        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+·        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+1        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+0        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+⁻        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+⁴        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+,        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+w        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+
+        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+#        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+(        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+w        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+g        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+1        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+,        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+w        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+k        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+)        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+,        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+x        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+v        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+0        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+.        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+9        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+8        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+.        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+T        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+
+        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+#        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+2        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+8        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+'        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+`        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+3        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+0        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+`        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+:        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+2        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+5        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+0        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+0        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+
+        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+#        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+(        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+/        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+/        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+g        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+w        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+)        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+.        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+T        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+,        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+
+        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+#        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+g        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+(        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+)        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+,        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+1        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+0        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+0        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+y        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+(        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+y        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+9        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+9        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+5        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+0        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+5        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+)        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+
+        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+#        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+(        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+9        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+2        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+0        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+0        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+0        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+w        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+;        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+)        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+;        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+,        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+'        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+g        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+
+        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+#        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+v        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+v        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+:        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+
+        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+#        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+/        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+_        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+.        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+[        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+]        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+[        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+v        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+]        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+(        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+b        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+w        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+)        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+
+        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+#        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+O        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+2        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+k        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+b        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+3        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+,        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+g        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+b        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+3        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+5        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+v        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+b        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+8        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+,        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+
+        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+#        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+.        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+T        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+'        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+,        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+g        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+/        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+/        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+,        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+g        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+
+        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+#        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+(        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+k        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+.        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+w        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+g        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+,        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+A        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+'        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+,        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+y        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+)        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+.        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+T        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+
+        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+#        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+g        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+y        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+(        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+4        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+2        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+7        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+b        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+7        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+)        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+,        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+x        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+
+        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+#        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+g        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+.        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+
+        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+
+        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+"        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+$        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+(        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+"        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+$        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+0        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+"        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+)        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+/        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+.        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+.        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+"        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+
+        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+/        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+y        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+.        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+#        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+y        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+(        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+P        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+Y        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+)        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+,        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+_        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+y        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+(        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+C        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+N        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+R        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+R        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+T        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+_        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+P        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+Y        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+)        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+;        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+b        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+k        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+
+        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+/        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+_        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+.        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+#        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+_        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+,        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+_        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+w        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+_        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+
+        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+g        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+=        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+$        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+{        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+*        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+:        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+v        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+}        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+
+        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+g        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+$        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+g        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+;        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+
+        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+$        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+g        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+|        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+v        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+)        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+;        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+;        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+*        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+)        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+
+        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+"        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+_        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+.        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+:        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+k        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+w        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+g        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+'        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+$        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+g        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+'        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+;        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+x        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+v        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+"        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+>        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+&        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+2        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+
+        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+x        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+2        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+;        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+;        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+
+        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+
+        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+
+        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+=        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+g        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+/        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+/        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+
+        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+=        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+/        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+/        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+
+        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+=        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+g        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+/        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+4        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+0        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+k        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+
+        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+k        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+$        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+$        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+/        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+
+        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+g        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+b        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+b        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+#        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+'        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+w        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+,        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+b        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+k        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+
+        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+/        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+.        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+
+        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+_        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+_        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+$        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+4        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+0        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+0        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+0        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+
+        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+_        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+
+        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+g        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+$        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+g        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+;        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+
+        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+$        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+g        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+
+        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+)        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+
+        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+$        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+y        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+g        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+/        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+.        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+y        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+$        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+$        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+$        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+/        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+k        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+.        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+w        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+k        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+\        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+
+        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+w        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+g        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+1        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+3        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+4        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+3        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+2        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+g        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+0        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+.        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+9        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+8        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+2        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+>        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+&        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+1        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+|        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+$        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+/        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+.        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+g        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+
+        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+$        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+/        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+g        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+.        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+j        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+$        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+/        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+/        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+.        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+j        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+
+        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+#        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+T        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+'        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+(        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+:        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+b        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+g        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+
+        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+#        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+v        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+)        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+,        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+w        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+.        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+
+        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+$        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+y        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+g        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+/        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+.        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+y        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+$        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+g        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+/        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+/        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+4        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+0        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+k        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+$        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+/        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+k        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+.        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+\        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+
+        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+w        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+k        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+w        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+g        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+1        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+2        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+6        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+g        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+0        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+.        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+9        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+8        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+2        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+>        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+&        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+1        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+|        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+2        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+
+        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+g        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+/        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+/        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+4        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+0        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+k        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+/        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+g        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+.        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+j        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+$        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+/        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+/        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+4        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+0        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+k        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+.        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+j        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+;        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+;        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+
+        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+v        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+)        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+
+        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+_        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+w        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+_        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+$        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+9        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+9        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+5        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+0        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+5        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+9        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+2        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+0        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+0        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+0        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+/        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+_        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+.        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+$        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+/        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+g        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+.        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+x        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+
+        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+#        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+T        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+'        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+g        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+v        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+v        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+(        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+1        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+0        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+0        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+0        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+)        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+.        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+
+        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+y        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+3        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+/        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+_        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+g        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+.        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+y        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+/        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+/        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+g        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+w        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+/        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+g        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+.        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+j        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+/        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+/        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+w        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+k        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+/        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+g        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+.        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+j        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+\        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+
+        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+/        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+/        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+/        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+g        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+.        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+j        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+/        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+/        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+2        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+/        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+g        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+.        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+j        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+$        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+/        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+g        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+.        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+j        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+\        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+
+        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+x        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+/        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+/        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+g        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+.        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+x        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+$        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+/        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+g        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+.        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+x        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+$        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+/        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+g        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+.        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+x        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+\        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+
+        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+$        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+/        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+g        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+.        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+x        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+-        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+$        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+f        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+h        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+/        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+g        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+i        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+.        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+x        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+>        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+$        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+r        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+u        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+t        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+/        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+p        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+l        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+.        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+m        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+;        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+;        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+
+        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+         # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+s        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+a        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+c        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+
+        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+d        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+o        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+n        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+e        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
+
+        # The fifth model's gap pooled over its five held-out samples (1000 maps per set).
+        pool_fifth "${fifth_samples[@]}" $results/gap.json > $results/pooled.md ;;
