@@ -9,7 +9,7 @@
 # fresh seeds (92 500 upwards; for the report); last, the fifth model's gap pooled over its six
 # held-out samples:
 #   scripts/city_oversample.sh [train] [evaluate]      (both when none is named)
-# On 2 cores training takes about 37 minutes and the evaluation about 8, one run at a time;
+# On 2 cores training takes about 41 minutes and the evaluation about 7, one run at a time;
 # the control's run folder must be there (committed: training/runs/more-data). The run's
 # folder, training/runs/city-oversample, is committed after training.
 set -euo pipefail

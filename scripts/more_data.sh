@@ -5,12 +5,13 @@
 # trained on it for six more epochs (27–32) at its last learning rate, 3·10⁻⁴, with its loss
 # (the corner term at weight 1, the walk channel), exported at validation recall 0.98. The
 # control is stop 28's `epochs-30` run: the same model four more epochs on the 2500 maps
-# (docs/results/gap-wide). Then its inference and load time, and it and the fifth model on the
-# tuning collection (for the choice), on 100 fresh city crops (numpy seed 99505) and on a
-# held-out sample of fresh seeds (92 000 upwards; for the report); last, the fifth model's gap
-# pooled over its five held-out samples:
+# (docs/results/gap-wide); the fifth model's own card on the new splits (calibrated there, no
+# epoch trained) is written beside this one's. Then its inference and load time, and it and the
+# fifth model on the tuning collection (for the choice), on 100 fresh city crops (numpy seed
+# 99505) and on a held-out sample of fresh seeds (92 000 upwards; for the report); last, the
+# fifth model's gap pooled over its five held-out samples:
 #   scripts/more_data.sh [train] [evaluate]      (both when none is named)
-# On 2 cores the dataset takes about 3 minutes, training about 35 and the evaluation about 8,
+# On 2 cores the dataset takes about 3 minutes, training about 30 and the evaluation about 6,
 # one run at a time. The run's folder, training/runs/more-data, is committed after training
 # (checkpoint.pt holds the weights, Adam's state, the random state and the history). The fifth
 # model comes from git history (commit 42f7b7a), so the script reruns the same experiment after
