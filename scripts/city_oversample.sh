@@ -4,10 +4,12 @@
 # the 4000-map dataset, its loss, exported at validation recall 0.98) with one change: each
 # epoch draws every training sample of a city-crop map three times (`train.py --oversample
 # city-crop=3`), so the crops are 3/10 of the draws instead of 1/8. The more-data model is the
-# control. Then the three models (the fifth, the control, this one) on the tuning collection
-# and on 100 fresh city crops (numpy seed 99707; for the choice) and on a held-out sample of
-# fresh seeds (92 500 upwards; for the report); last, the fifth model's gap pooled over its six
-# held-out samples:
+# control. Then the three models (the fifth, the control, this one): inference and load time
+# (timings.md), the tuning collection and 100 fresh city crops (numpy seed 99707), both for the
+# choice, and a held-out sample of fresh seeds (92 500 upwards; for the report), paired with the
+# fifth model (paired.md) and with the control (paired-with-more-data.md; the control with the
+# fifth model in paired-more-data-with-fifth.md); last, the fifth model's gap pooled over its
+# six held-out samples:
 #   scripts/city_oversample.sh [train] [evaluate]      (both when none is named)
 # On 2 cores training takes about 41 minutes and the evaluation about 7, one run at a time;
 # the control's run folder must be there (committed: training/runs/more-data). The run's
@@ -15,7 +17,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/pythons.sh   # py (PY) trains, cnrrt_py (CNRRT_PY) plans; both checked
-source scripts/fifth_comparison.sh   # fifth_model, compare_with_fifth
+source scripts/fifth_comparison.sh   # fifth_model, compare_with_fifth, pool_fifth, fifth_samples
 stages=${*:-train evaluate}
 for stage in $stages; do
     case $stage in train|evaluate) ;; *)

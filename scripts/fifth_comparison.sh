@@ -1,4 +1,5 @@
-# Sourced by the trial scripts that judge a candidate against the fifth (shipped) model:
+# Sourced by the trial scripts that judge a candidate against the fifth (shipped) model
+# (bash 4.4 or later):
 #   fifth_model     writes target/models/fifth-model/guidance.onnx and checkpoint.pt from git
 #                   history (commit 42f7b7a), so a trial reruns the same experiment after the
 #                   shipped model changes; sets `fifth` to that folder
@@ -8,9 +9,12 @@
 # seed CITY_SEED, with a table per city), gap.md and gap.json (200 held-out maps per set from
 # seed FIRST_SEED, 20 seeds: the report), paired.md (CANDIDATE paired with the fifth model
 # there) and, for each CONTROL (another trial's model, given before the candidate),
-# paired-with-DIR.md (CANDIDATE paired with it; DIR is the control's folder name). SCRIPT is
+# paired-with-DIR.md (CANDIDATE paired with it; DIR is the control's folder name) and
+# paired-DIR-with-fifth.md (the control paired with the fifth model). SCRIPT is
 # the trial's script, whose `evaluate` stage runs this; every file names it. Needs
 # scripts/pythons.sh sourced first (cnrrt_py) and the release build of cnrrt-bench.
+#   pool_fifth SAMPLE...            the fifth model's gap pooled over held-out samples
+#   fifth_samples                   its samples before stop 36
 source scripts/model_timings.sh
 fifth_model() {
     fifth=target/models/fifth-model
@@ -21,6 +25,7 @@ fifth_model() {
 compare_with_fifth() {
     local results=$1 city_seed=$2 first_seed=$3 script=$4 models control
     shift 4
+    (( $# >= 1 )) || { echo "compare_with_fifth: no candidate model given" >&2; return 2; }
     local candidate=${*: -1} controls=("${@:1:$#-1}")
     fifth_model
     models=$(IFS=,; echo "$fifth/guidance.onnx,$*")
@@ -34,14 +39,16 @@ compare_with_fifth() {
         --made-by "$script" --out "$results"
     python3 scripts/pool_gap.py "$results/gap.json" --model $fifth/guidance.onnx \
         --against "$candidate" > "$results/paired.md"
-    for control in "${controls[@]}"; do
+    for control in ${controls[@]+"${controls[@]}"}; do
         python3 scripts/pool_gap.py "$results/gap.json" --model "$control" \
             --against "$candidate" > "$results/paired-with-$(basename "$(dirname "$control")").md"
+        python3 scripts/pool_gap.py "$results/gap.json" --model $fifth/guidance.onnx \
+            --against "$control" > "$results/paired-$(basename "$(dirname "$control")")-with-fifth.md"
     done
 }
 # pool_fifth SAMPLE... prints the fifth model's gap pooled over the held-out samples (gap.json
 # files of `cnrrt-bench gap`): the first, docs/results/gap-wide's, ran it as the shipped
-# fixtures/models/guidance.onnx, every later one as $fifth/guidance.onnx.
+# fixtures/models/guidance.onnx, every later one as target/models/fifth-model/guidance.onnx.
 pool_fifth() {
     local sample models=()
     for sample in "$@"; do

@@ -11,7 +11,7 @@
 # 99505) and on a held-out sample of fresh seeds (92 000 upwards; for the report); last, the
 # fifth model's gap pooled over its five held-out samples:
 #   scripts/more_data.sh [train] [evaluate]      (both when none is named)
-# On 2 cores the dataset takes about 3 minutes, training about 30 and the evaluation about 6,
+# On 2 cores the dataset takes about 3 minutes (37 s of generation, then the walk channels), training about 30 and the evaluation about 6,
 # one run at a time. The run's folder, training/runs/more-data, is committed after training
 # (checkpoint.pt holds the weights, Adam's state, the random state and the history). The fifth
 # model comes from git history (commit 42f7b7a), so the script reruns the same experiment after
@@ -19,7 +19,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/pythons.sh   # py (PY) trains, cnrrt_py (CNRRT_PY) plans; both checked
-source scripts/fifth_comparison.sh   # fifth_model, compare_with_fifth
+source scripts/fifth_comparison.sh   # fifth_model, compare_with_fifth, pool_fifth, fifth_samples
 stages=${*:-train evaluate}
 for stage in $stages; do
     case $stage in train|evaluate) ;; *)

@@ -7,7 +7,8 @@
 # 99303) and on a held-out sample of fresh seeds (94 000 upwards; for the report):
 #   scripts/stride2_scratch.sh [part1] [part2] [evaluate]      (all three when none is named)
 # On 2 cores part 1 took 97 minutes (about 87 of them without other work beside it), part 2
-# 19 and the evaluation about 8, one run at a time. The run's folder, training/runs/stride2-scratch, is committed after each part
+# 19 and the evaluation about 8, one run at a time. (The evaluation now runs through
+# scripts/fifth_comparison.sh, whose city.md adds a table per city below the committed one.) The run's folder, training/runs/stride2-scratch, is committed after each part
 # (checkpoint.pt holds the weights, Adam's state, the random state and the history), so the
 # parts can run in different sessions. The fifth model comes from git history (commit
 # 42f7b7a), so the script reruns the same experiment after the shipped model changes.

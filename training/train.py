@@ -193,16 +193,19 @@ def export(net, out: Path, data: Dataset, offset):
 
 def oversampled(train_idx, data, spec, ap):
     """`train_idx` with each sample of the map kind `spec` names (KIND=K) repeated K times, so
-    an epoch draws it K times; the class weights are then those of the drawn mix."""
+    an epoch draws it K times. The BCE's positive weights are then those of the drawn mix; the
+    corner term's weight still comes from the first 2000 training samples, as without it. A
+    checkpoint does not record it: a resumed part oversamples only when given it again."""
     kind, _, times = spec.partition("=")
-    if not times.isdigit() or int(times) < 1:
+    if not times.isdecimal() or int(times) < 1:
         ap.error(f"--oversample {spec}: expected KIND=K with K a whole number of at least 1, e.g. city-crop=3")
     known = sorted({k for k in data.kind[train_idx] if k is not None})
     if kind not in known:
         ap.error(f"--oversample {spec}: the dataset has no training maps of kind '{kind}'; it has {', '.join(known) or 'no recorded kinds'}")
     chosen = train_idx[data.kind[train_idx] == kind]
-    print(f"oversample: {len(chosen)} training samples of kind {kind} drawn {times} times an epoch", flush=True)
-    return np.concatenate([train_idx] + [chosen] * (int(times) - 1))
+    times = int(times)
+    print(f"oversample: {len(chosen)} training samples of kind {kind}, each drawn {times}× an epoch", flush=True)
+    return np.concatenate([train_idx] + [chosen] * (times - 1))
 
 
 def main():
@@ -234,7 +237,8 @@ def main():
                     "the new full-resolution level, stem and head start fresh, Adam starts afresh at --lr or 1e-3, not the checkpoint's rate "
                     "(docs/decisions.md, \"A finer stem\")")
     ap.add_argument("--oversample", default=None, metavar="KIND=K",
-                    help="draw each training sample of this map kind (a family such as city-crop, or a density) K times an epoch "
+                    help="draw each training sample of this map kind (a family such as city-crop, or a density) K times an epoch; "
+                    "not kept in the checkpoint, so give it again to each resumed part "
                     "(docs/decisions.md, \"City crops drawn three times\")")
     ap.add_argument("--max-minutes", type=float, default=0, help="stop after the epoch that ends past this (0: no limit)")
     ap.add_argument("--lr", type=float, default=None,
