@@ -29,6 +29,9 @@ def main():
     ap.add_argument("--seeds", type=int, default=20)
     ap.add_argument("--by-city", action="store_true", help="also one table per city")
     args = ap.parse_args()
+    # Each table pairs by query (a t interval), so each city needs two queries at least.
+    if args.queries < 4 or args.seeds < 1:
+        ap.error(f"--queries {args.queries} --seeds {args.seeds}: expected at least 4 queries (2 a city) and 1 seed")
     models = [cnrrt.Model(path) for path in args.models]
     names = ["label"] + args.models
     # One entry per query and region: its success share, corners, grazed corners, covered
