@@ -18,27 +18,17 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/pythons.sh   # py (PY) trains, cnrrt_py (CNRRT_PY) plans; both checked
 source scripts/fifth_comparison.sh   # fifth_model, compare_with_fifth, pool_fifth, fifth_samples
-stages=${*:-train evaluate}
-for stage in $stages; do
-    case $stage in train|evaluate) ;; *)
-        echo "city_oversample.sh: unknown stage '$stage'; expected train or evaluate" >&2
-        exit 2 ;;
-    esac
-done
+source scripts/trial.sh   # trial_stages, more_data_setup, train_more_data
+trial_stages "train evaluate" "train evaluate" "$@"
 out=training/runs/city-oversample
 control=training/runs/more-data
 results=docs/results/city-oversample
-data=target/dataset-40k
 mkdir -p $out $results/candidates
-cargo build --release -p cnrrt-bench -p cnrrt-cli   # the dataset's writer, the benchmarks
-source scripts/datasets.sh
-dataset_three_scales $data 4000
-fifth_model
+more_data_setup
 for stage in $stages; do
     case $stage in
     train)
-        $py -u training/train.py --data $data --out $out --resume $fifth/checkpoint.pt --walk-channel \
-            --corner-weight 1 --lr 3e-4 --epochs 32 --recall-target 0.98 --oversample city-crop=3 2>&1 | tee $out/train.log
+        train_more_data $out --oversample city-crop=3
         cp $out/guidance.json $results/candidates/city-oversample.json ;;
     evaluate)
         compare_with_fifth $results 99707 92500 scripts/city_oversample.sh $control/guidance.onnx $out/guidance.onnx

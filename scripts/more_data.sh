@@ -20,26 +20,16 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/pythons.sh   # py (PY) trains, cnrrt_py (CNRRT_PY) plans; both checked
 source scripts/fifth_comparison.sh   # fifth_model, compare_with_fifth, pool_fifth, fifth_samples
-stages=${*:-train evaluate}
-for stage in $stages; do
-    case $stage in train|evaluate) ;; *)
-        echo "more_data.sh: unknown stage '$stage'; expected train or evaluate" >&2
-        exit 2 ;;
-    esac
-done
+source scripts/trial.sh   # trial_stages, more_data_setup, train_more_data
+trial_stages "train evaluate" "train evaluate" "$@"
 out=training/runs/more-data
 results=docs/results/more-data
-data=target/dataset-40k
 mkdir -p $out $results/candidates
-cargo build --release -p cnrrt-bench -p cnrrt-cli   # the dataset's writer, the benchmarks
-source scripts/datasets.sh
-dataset_three_scales $data 4000
-fifth_model
+more_data_setup
 for stage in $stages; do
     case $stage in
     train)
-        $py -u training/train.py --data $data --out $out --resume $fifth/checkpoint.pt --walk-channel \
-            --corner-weight 1 --lr 3e-4 --epochs 32 --recall-target 0.98 2>&1 | tee $out/train.log
+        train_more_data $out
         cp $out/guidance.json $results/candidates/more-data.json
         # The fifth model's card on the same splits (no epoch trained: calibrated on the larger
         # validation split and measured on its test split), so the two cards compare.

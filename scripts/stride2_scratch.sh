@@ -16,13 +16,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/pythons.sh   # py (PY) trains, cnrrt_py (CNRRT_PY) plans; both checked
 source scripts/fifth_comparison.sh   # compare_with_fifth
-stages=${*:-part1 part2 evaluate}
-for stage in $stages; do
-    case $stage in part1|part2|evaluate) ;; *)
-        echo "stride2_scratch.sh: unknown stage '$stage'; expected part1, part2 or evaluate" >&2
-        exit 2 ;;
-    esac
-done
+source scripts/trial.sh   # trial_stages
+trial_stages "part1 part2 evaluate" "part1 part2 evaluate" "$@"
 out=training/runs/stride2-scratch
 results=docs/results/stride2-scratch
 mkdir -p $out $results/candidates

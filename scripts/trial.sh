@@ -1,0 +1,35 @@
+# Sourced by the trial scripts (scripts/stride2_scratch.sh, more_data.sh, city_oversample.sh):
+#   trial_stages "ALLOWED" "DEFAULT" ARGS...   sets `stages` to ARGS (DEFAULT when none) and
+#                                              stops the script with exit 2 on a stage not in
+#                                              ALLOWED, before anything builds or trains
+#   more_data_setup                            builds the dataset writer and the benchmarks,
+#                                              writes the 4000-map dataset (sets `data`) and the
+#                                              fifth model (sets `fifth`)
+#   train_more_data OUT [TRAIN.PY ARGS...]     the more-data trial's training: the fifth model,
+#                                              epochs 27–32 at 3·10⁻⁴ on that dataset with its
+#                                              loss, exported at validation recall 0.98, into OUT
+#                                              (log in OUT/train.log)
+# Needs scripts/pythons.sh (py) and scripts/fifth_comparison.sh (fifth_model) sourced first.
+trial_stages() {
+    local allowed=$1 default=$2 stage
+    shift 2
+    stages=${*:-$default}
+    for stage in $stages; do
+        [[ " $allowed " == *" $stage "* ]] && continue
+        echo "$(basename "$0"): unknown stage '$stage'; expected one of: $allowed" >&2
+        exit 2
+    done
+}
+more_data_setup() {
+    cargo build --release -p cnrrt-bench -p cnrrt-cli   # the dataset's writer, the benchmarks
+    source scripts/datasets.sh
+    data=target/dataset-40k
+    dataset_three_scales $data 4000
+    fifth_model
+}
+train_more_data() {
+    local out=$1
+    shift
+    $py -u training/train.py --data $data --out "$out" --resume $fifth/checkpoint.pt --walk-channel \
+        --corner-weight 1 --lr 3e-4 --epochs 32 --recall-target 0.98 "$@" 2>&1 | tee "$out/train.log"
+}
