@@ -8,9 +8,11 @@ The queries of scripts/city_queries.py from the given numpy seed. Per model: the
 corners in its region and the grazed ones among them (scripts/waypoint_bends.py's
 definition), its waypoint recall, its success, and the paired differences, each ± the 95 %
 interval with the query as the unit. Prints a markdown table; with --by-city, one table for
-each city after it (the queries alternate Boston and Paris).
+each city after it (the queries take the cities in turn: Boston and Paris, the held-out
+cities, unless --cities names others; Berlin is the training city).
 """
 import argparse
+import os
 import statistics
 
 import numpy as np
@@ -28,19 +30,26 @@ def main():
     ap.add_argument("--queries", type=int, default=100)
     ap.add_argument("--seeds", type=int, default=20)
     ap.add_argument("--by-city", action="store_true", help="also one table per city")
+    ap.add_argument("--cities", nargs="+", default=list(CITIES),
+                    help="the cities to crop, in turn (default: the held-out Boston and Paris; "
+                         "Berlin is the training city)")
     args = ap.parse_args()
     # Each table pairs by query (a t interval), so each city needs two queries at least.
-    if args.queries < 4 or args.seeds < 1:
-        ap.error(f"--queries {args.queries} --seeds {args.seeds}: expected at least 4 queries (2 a city) and 1 seed")
+    if args.queries < 2 * len(args.cities) or args.seeds < 1:
+        ap.error(f"--queries {args.queries} --seeds {args.seeds}: expected at least 2 queries a city "
+                 f"({2 * len(args.cities)} for {len(args.cities)}) and 1 seed")
+    for city in args.cities:
+        if not os.path.exists(f"fixtures/movingai/{city}_0_256.map"):
+            ap.error(f"--cities {city}: expected a city with fixtures/movingai/{city}_0_256.map")
     models = [cnrrt.Model(path) for path in args.models]
     names = ["label"] + args.models
     # One entry per query and region: its success share, corners, grazed corners, covered
     # waypoints; and per query its city and number of waypoints.
     rows = {n: {"success": [], "corners": [], "grazed": [], "covered": []} for n in names}
     cities, waypoints = [], []
-    for k, (prepared, start, goal, labels) in enumerate(city_crop_queries(args.seed, args.queries)):
+    for k, (prepared, start, goal, labels) in enumerate(city_crop_queries(args.seed, args.queries, args.cities)):
         cells = np.rint(labels.waypoints).astype(int)
-        cities.append(CITIES[k % 2])
+        cities.append(args.cities[k % len(args.cities)])
         waypoints.append(len(cells))
         corners = prepared.corners
         cx, cy = corners[:, 0], corners[:, 1]
@@ -58,10 +67,10 @@ def main():
             row["corners"].append(int(region[cy, cx].sum()))
             row["grazed"].append(int((region[cy, cx] & grazed).sum()))
             row["covered"].append(int(region[cells[:, 1], cells[:, 0]].sum()))
-    print(f"{args.queries} city-crop queries (numpy seed {args.seed}), {sum(waypoints)} LTA* waypoints, "
+    print(f"{args.queries} crops of {', '.join(args.cities)} (numpy seed {args.seed}), {sum(waypoints)} LTA* waypoints, "
           f"paper profile, seeds 0-{args.seeds - 1}; each region given as the mask.\n")
     table(names, rows, range(args.queries), waypoints)
-    for city in CITIES if args.by_city else ():
+    for city in args.cities if args.by_city else ():
         keep = [k for k, c in enumerate(cities) if c == city]
         print(f"\n{city} alone: {len(keep)} queries, {sum(waypoints[k] for k in keep)} LTA* waypoints.\n")
         table(names, rows, keep, waypoints)

@@ -11,13 +11,14 @@ import cnrrt
 CITIES = ("Boston", "Paris")  # the queries alternate them, in this order
 
 
-def city_crop_queries(seed: int, count: int):
-    """Yields `count` tuples (prepared map, start, goal, LTA* labels)."""
+def city_crop_queries(seed: int, count: int, names=CITIES):
+    """Yields `count` tuples (prepared map, start, goal, LTA* labels), the crops taken from
+    `names` (Moving AI cities with a `{name}_0_256.map` in fixtures/movingai) in turn."""
     rng = np.random.default_rng(seed)
-    cities = [cnrrt.load_map(f"fixtures/movingai/{c}_0_256.map") for c in CITIES]
+    cities = [cnrrt.load_map(f"fixtures/movingai/{c}_0_256.map") for c in names]
     done = 0
     while done < count:
-        city = cities[done % 2]
+        city = cities[done % len(cities)]
         r0, c0 = rng.integers(0, city.shape[0] - 224 + 1, 2)
         m = cnrrt.Map(city[r0:r0 + 224, c0:c0 + 224], 2.0)
         ys, xs = np.nonzero(~m.planning)

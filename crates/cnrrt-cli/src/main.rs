@@ -157,6 +157,10 @@ enum Command {
         /// index.json names each crop's file.
         #[arg(long, value_delimiter = ',')]
         cities: Vec<PathBuf>,
+        /// Turn each city crop by a random angle (mirrored at random) instead of one of the
+        /// square's 8 orientations, so axis-aligned street maps also give diagonal streets.
+        #[arg(long)]
+        rotate_city_crops: bool,
     },
     /// Regenerate the evaluation maps of the families unlike the benchmark generator's
     /// (thin walls, mazes, curved obstacles, rooms, city crops) into a folder
@@ -420,6 +424,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
             first_seed,
             families,
             cities,
+            rotate_city_crops,
         } => {
             let city_names = cities
                 .iter()
@@ -438,6 +443,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 families,
                 cities,
                 city_names,
+                rotate_city_crops,
                 ..Default::default()
             };
             let bar = cnrrt_dataset::progress_bar(maps, "maps");

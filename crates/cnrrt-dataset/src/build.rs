@@ -3,7 +3,7 @@ use crate::encoding::{encode_input, octile_walk_channel, path_mask, walk_channel
 use crate::npy;
 use cnrrt_core::{Point, Problem, SeededRng};
 use cnrrt_grid::OccupancyGrid;
-use cnrrt_grid::families::{Family, city_crop, generate_family_map};
+use cnrrt_grid::families::{Family, city_crop, generate_family_map, rotated_city_crop};
 use cnrrt_grid::generate::{Density, GenerateError, GeneratorOptions, generate_map, sample_pairs};
 use rayon::prelude::*;
 use serde::Serialize;
@@ -24,6 +24,9 @@ pub struct DatasetOptions {
     /// Names of `cities`, in the same order, written to `index.json` so a dataset says which
     /// city and scale each crop came from (a missing name is written as `city k`).
     pub city_names: Vec<String>,
+    /// Turn every city crop by a random angle ([`rotated_city_crop`]) instead of one of the
+    /// square's 8 orientations ([`city_crop`]); off by default, the shipped model's data.
+    pub rotate_city_crops: bool,
     /// Start–goal pairs per map (paper: 10).
     pub pairs_per_map: usize,
     /// Seed of the first map; map `i` uses `first_seed + i`. The default, 10 000, keeps clear
@@ -40,6 +43,7 @@ impl Default for DatasetOptions {
             families: Vec::new(),
             cities: Vec::new(),
             city_names: Vec::new(),
+            rotate_city_crops: false,
             pairs_per_map: 10,
             first_seed: 10_000,
             generator: GeneratorOptions::default(),
@@ -179,7 +183,11 @@ fn make_map(i: usize, o: &DatasetOptions) -> Result<(MapRecord, Vec<Sample>), Da
         MapKind::Polygons(density) => generate_map(density, seed, &o.generator)?.planning,
         MapKind::Family(Family::CityCrop) => {
             let city = o.cities.get(city_of(i, o)).ok_or(DatasetError::NoCity)?;
-            city_crop(city, seed, &o.generator)?.planning
+            if o.rotate_city_crops {
+                rotated_city_crop(city, seed, &o.generator)?.planning
+            } else {
+                city_crop(city, seed, &o.generator)?.planning
+            }
         }
         MapKind::Family(family) => generate_family_map(family, seed, &o.generator)?.planning,
     };
@@ -268,6 +276,7 @@ struct Index<'a> {
     first_seed: u64,
     families: Vec<&'static str>,
     cities: Vec<String>,
+    rotate_city_crops: bool,
     generation_seconds: f64,
     encoding: &'static str,
     files: serde_json::Value,
@@ -403,6 +412,7 @@ pub fn write(data: &Dataset, dir: &Path) -> Result<(), DatasetError> {
         } else {
             Vec::new()
         },
+        rotate_city_crops: data.options.rotate_city_crops,
         generation_seconds: data.seconds,
         encoding: "3 channels: free, occupied (planning grid), start/goal discs of radius 3",
         files: serde_json::json!({

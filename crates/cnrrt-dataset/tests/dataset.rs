@@ -209,7 +209,7 @@ fn files_are_valid_npy_with_the_documented_shapes() {
 #[test]
 fn families_mix_in_and_regenerate_from_their_seeds() {
     use cnrrt_dataset::{DatasetError, MapKind};
-    use cnrrt_grid::families::{Family, city_crop, generate_family_map};
+    use cnrrt_grid::families::{Family, city_crop, generate_family_map, rotated_city_crop};
     let cities = vec![
         OccupancyGrid::from_fn(300, 260, |r, c| r % 37 < 6 && c % 41 > 12).unwrap(),
         OccupancyGrid::from_fn(240, 240, |r, c| r % 19 < 3 && c % 23 > 5).unwrap(),
@@ -266,6 +266,32 @@ fn families_mix_in_and_regenerate_from_their_seeds() {
         ));
         assert!((cnrrt_core::path_length(&path) - s.length).abs() < 1e-6);
     }
+    // Turned crops replace the city crops only, each the rotated crop of its seed and city,
+    // and index.json says the crops were turned.
+    let rotated = DatasetOptions {
+        rotate_city_crops: true,
+        ..options.clone()
+    };
+    let turned = build(&rotated, |_| {}).unwrap();
+    let mut crops = 0;
+    for (i, (a, b)) in data.maps.iter().zip(&turned.maps).enumerate() {
+        if b.kind == MapKind::Family(Family::CityCrop) {
+            let k = crops % cities.len();
+            let want = rotated_city_crop(&cities[k], b.seed, g).unwrap().planning;
+            assert_eq!(b.planning, want, "map {i}");
+            assert_ne!(a.planning, b.planning, "map {i}");
+            crops += 1;
+        } else {
+            assert_eq!(a.planning, b.planning, "map {i}");
+        }
+    }
+    assert_eq!(crops, 3);
+    let dir = std::env::temp_dir().join(format!("cnrrt-dataset-turned-{}", std::process::id()));
+    write(&turned, &dir).unwrap();
+    let index: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("index.json")).unwrap()).unwrap();
+    let _ = std::fs::remove_dir_all(&dir);
+    assert_eq!(index["rotate_city_crops"], true);
     let no_city = DatasetOptions {
         cities: Vec::new(),
         ..options

@@ -231,6 +231,87 @@ pub fn city_crop(
     pick_query(Family::CityCrop, seed, options, &mut rng, draw)
 }
 
+/// Like [`city_crop`], but turned by an angle drawn uniformly from [0°, 360°) (and mirrored
+/// at random): a `options.width × options.height` window at a random place in `source`,
+/// each of its cells the source cell under its turned centre. The window lies inside the
+/// source where it fits at the angle drawn; where it does not (a 224 window turned 45° needs
+/// 317 cells), it is centred and the cells beyond the source's edge are read mirrored back in.
+///
+/// Why: a street map drawn on the axes (Berlin) shows a network none of the diagonal streets
+/// other cities have, whose buildings rasterise as staircases of convex corners (Boston).
+/// Training crops turned this way show those staircases. The evaluation families keep
+/// [`city_crop`], so they regenerate unchanged.
+///
+/// ```
+/// use cnrrt_grid::families::{rotated_city_crop, Family};
+/// use cnrrt_grid::generate::GeneratorOptions;
+/// use cnrrt_grid::OccupancyGrid;
+/// let city = OccupancyGrid::from_fn(256, 256, |r, c| r % 40 < 8 && c % 50 > 30).unwrap();
+/// let opts = GeneratorOptions::default();
+/// let m = rotated_city_crop(&city, 9, &opts).unwrap();
+/// assert_eq!((m.raw.width(), m.family), (224, Family::CityCrop));
+/// assert_eq!(m, rotated_city_crop(&city, 9, &opts).unwrap());
+/// ```
+pub fn rotated_city_crop(
+    source: &OccupancyGrid,
+    seed: u64,
+    options: &GeneratorOptions,
+) -> Result<FamilyMap, GenerateError> {
+    check_options(options)?;
+    let (w, h) = (options.width, options.height);
+    if source.width() < w || source.height() < h {
+        return Err(GenerateError::InvalidOption {
+            field: "source",
+            value: format!("{}x{}", source.width(), source.height()),
+            expected: "a source map at least as large as the crop",
+        });
+    }
+    let mut rng = SeededRng::new(seed ^ Family::CityCrop.salt() ^ ROTATED_SALT);
+    let draw = |rng: &mut SeededRng| {
+        let angle = rng.uniform(0.0, 2.0 * PI);
+        let mirrored = rng.chance(0.5);
+        let (cos, sin) = (libm::cos(angle), libm::sin(angle));
+        // The centre keeps the turned window inside the source where it fits, so mirrored
+        // cells appear only where the source is too small for the window at this angle.
+        let half_x = (w as f64 * cos.abs() + h as f64 * sin.abs()) / 2.0;
+        let half_y = (w as f64 * sin.abs() + h as f64 * cos.abs()) / 2.0;
+        let centre = |rng: &mut SeededRng, size: usize, half: f64| {
+            let room = size as f64 - 2.0 * half;
+            if room > 0.0 {
+                half + rng.uniform(0.0, room)
+            } else {
+                size as f64 / 2.0
+            }
+        };
+        let centre_x = centre(rng, source.width(), half_x);
+        let centre_y = centre(rng, source.height(), half_y);
+        Some(
+            OccupancyGrid::from_fn(w, h, |r, c| {
+                let dx = c as f64 + 0.5 - w as f64 / 2.0;
+                let dx = if mirrored { -dx } else { dx };
+                let dy = r as f64 + 0.5 - h as f64 / 2.0;
+                let x = centre_x + dx * cos - dy * sin;
+                let y = centre_y + dx * sin + dy * cos;
+                let column = mirror_index(libm::floor(x) as i64, source.width());
+                let row = mirror_index(libm::floor(y) as i64, source.height());
+                source.get(row, column) == Some(true)
+            })
+            .expect("the crop's size is a valid grid size"),
+        )
+    };
+    pick_query(Family::CityCrop, seed, options, &mut rng, draw)
+}
+
+/// Separates the rotated crops' random stream from the plain crops' of the same seed.
+const ROTATED_SALT: u64 = 0x524F_5441_5445_0000;
+
+/// `i` folded into `0..n` by mirroring at both edges (…, 1, 0, 0, 1, …, n−1, n−1, n−2, …).
+fn mirror_index(i: i64, n: usize) -> usize {
+    let n = n as i64;
+    let m = i.rem_euclid(2 * n);
+    (if m < n { m } else { 2 * n - 1 - m }) as usize
+}
+
 fn pick_query(
     family: Family,
     seed: u64,
@@ -576,6 +657,50 @@ mod tests {
                 assert!(regions.connected(cell(&m.start), cell(&m.goal)));
             }
         }
+    }
+
+    #[test]
+    fn mirror_index_folds_every_integer_into_the_range() {
+        let folded: Vec<usize> = (-4..8).map(|i| mirror_index(i, 3)).collect();
+        assert_eq!(folded, [2, 2, 1, 0, 0, 1, 2, 2, 1, 0, 0, 1]);
+    }
+
+    #[test]
+    fn rotated_crops_keep_the_source_cells_and_give_a_hidden_query() {
+        // Bars of a known density, turned by any angle, keep their density, and the crop
+        // is never one of the plain crops' axis-aligned orientations.
+        let opts = GeneratorOptions::default();
+        let stripes = OccupancyGrid::from_fn(256, 256, |r, c| r % 10 < 3 && c % 37 > 8).unwrap();
+        for seed in 0..6 {
+            let m = rotated_city_crop(&stripes, seed, &opts).unwrap();
+            assert_eq!((m.raw.width(), m.raw.height()), (224, 224));
+            assert!(m.planning.is_valid_point(&m.start) && m.planning.is_valid_point(&m.goal));
+            assert!((m.goal - m.start).norm() >= opts.min_distance);
+            assert!(!m.planning.is_valid_segment(&m.start, &m.goal));
+            // The crop differs from every plain orientation of the source at the same seed,
+            // since the stripes are no longer on the axes (a turn of a multiple of 90° is
+            // drawn with probability 0).
+            let plain = city_crop(&stripes, seed, &opts).unwrap();
+            assert_ne!(m.raw, plain.raw);
+            let occupied = (0..224)
+                .flat_map(|r| (0..224).map(move |c| (r, c)))
+                .filter(|&(r, c)| m.raw.get(r, c) == Some(true))
+                .count();
+            // About 3/10 · 28/37 of the cells are occupied in the source; any turn keeps that
+            // share within a few points.
+            let share = occupied as f64 / (224.0 * 224.0);
+            assert!(
+                (share - 0.3 * 28.0 / 37.0).abs() < 0.05,
+                "seed {seed}: {share}"
+            );
+        }
+        let full = OccupancyGrid::from_fn(256, 256, |_, _| false).unwrap();
+        let crop = |seed| rotated_city_crop(&full, seed, &opts);
+        // An empty source gives an empty crop; its query then has a straight line, so no
+        // hidden query exists and the typed error comes back, never a panic.
+        assert!(crop(1).is_err());
+        let small = OccupancyGrid::from_fn(100, 300, |_, _| false).unwrap();
+        assert!(rotated_city_crop(&small, 1, &opts).is_err());
     }
 
     #[test]
