@@ -1,11 +1,13 @@
 # The two guidance datasets of docs/dataset.md, written once for the scripts that source this
-# file (after `cargo build --release -p cnrrt-cli`), and the larger one of the more-data trial.
+# file (after `cargo build --release -p cnrrt-cli`), and the trials' larger and turned ones.
 # Each writes its folder unless the folder's index.json already records exactly these city
-# files and this number of maps and it has walks.npy and octile_walks.npy (a folder from before
-# index.json named its cities, or before those files, is written again).
+# files, this number of maps and the same turning of the city crops, and it has walks.npy and
+# octile_walks.npy (a folder from before index.json named its cities, or before those files,
+# is written again).
 #   source scripts/datasets.sh; dataset_three_scales target/dataset [MAPS]
 #   dataset_three_scales_rotated DIR [MAPS]   the same maps with every city crop turned by a
 #                                             random angle (`cnrrt dataset --rotate-city-crops`)
+#   write_dataset DIR CITY_FILES [MAPS] [ROTATE]   any other city files (scripts/city_ceiling.sh)
 cities_three_scales=fixtures/movingai/Berlin_0_256.map,fixtures/movingai/Berlin_0_512.map,fixtures/movingai/Berlin_0_1024.map
 
 write_dataset() { # folder, city files (comma-separated), maps (2500 unless given), rotate (0 or 1)

@@ -666,9 +666,9 @@ mod tests {
     }
 
     #[test]
-    fn rotated_crops_keep_the_source_cells_and_give_a_hidden_query() {
+    fn rotated_crops_keep_the_source_density_and_give_a_hidden_query() {
         // Bars of a known density, turned by any angle, keep their density, and the crop
-        // is never one of the plain crops' axis-aligned orientations.
+        // is not the plain crop of the same seed.
         let opts = GeneratorOptions::default();
         let stripes = OccupancyGrid::from_fn(256, 256, |r, c| r % 10 < 3 && c % 37 > 8).unwrap();
         for seed in 0..6 {
@@ -677,9 +677,8 @@ mod tests {
             assert!(m.planning.is_valid_point(&m.start) && m.planning.is_valid_point(&m.goal));
             assert!((m.goal - m.start).norm() >= opts.min_distance);
             assert!(!m.planning.is_valid_segment(&m.start, &m.goal));
-            // The crop differs from every plain orientation of the source at the same seed,
-            // since the stripes are no longer on the axes (a turn of a multiple of 90° is
-            // drawn with probability 0).
+            // The bars are no longer on the axes (a turn of a multiple of 90° is drawn with
+            // probability 0), so the crop differs from the plain one.
             let plain = city_crop(&stripes, seed, &opts).unwrap();
             assert_ne!(m.raw, plain.raw);
             let occupied = (0..224)
