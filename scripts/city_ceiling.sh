@@ -7,7 +7,7 @@
 # seed 99517), and 100 of Berlin (numpy seed 99911, berlin.md's queries), with the fifth
 # model and this one, and a held-out sample of 200 maps per set (seeds 91 800 upwards):
 #   scripts/city_ceiling.sh [train] [evaluate]      (both when none is named)
-# On 2 cores training takes about 20 minutes and the evaluation about 7, one run at a time.
+# On 2 cores training takes about 28 minutes and the evaluation about 5, one run at a time.
 # Its run folder, training/runs/city-ceiling, is committed after training.
 set -euo pipefail
 cd "$(dirname "$0")/.."
