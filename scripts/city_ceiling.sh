@@ -31,7 +31,7 @@ for stage in $stages; do
     evaluate)
         for set in "held-out 99517 Boston Paris" "berlin 99911 Berlin"; do
             read -r name seed cities <<<"$set"
-            { echo "# The fifth model and the ceiling model on crops of $cities"
+            { echo "# The fifth model and the ceiling model on crops of ${cities// / and }"
               echo
               echo "Regenerate: \`scripts/city_ceiling.sh evaluate\` (runs \`scripts/city_models.py $fifth/guidance.onnx $out/guidance.onnx --by-city --seed $seed --cities $cities\`). The ceiling model trained on crops of Boston and Paris."
               echo

@@ -1,7 +1,8 @@
 """The city-crop queries the octile probes draw (scripts/walk_band_probe.py,
 scripts/octile_gate_probe.py): 224 x 224 crops of Boston_0_256 and Paris_0_256 in turn (the
-held-out cities) at offsets from numpy's generator seeded `seed`, margin 2, one query each
-between two random free cells at least 100 apart that LTA* joins with at least one waypoint.
+held-out cities; other cities when named) at offsets from numpy's generator seeded `seed`,
+margin 2, one query each between two random free cells at least 100 apart that LTA* joins
+with at least one waypoint.
 """
 import math
 

@@ -11,7 +11,9 @@
 # control with the fifth model in paired-more-data-with-fifth.md); last, the fifth model's gap
 # pooled over its seven held-out samples:
 #   scripts/city_rotation.sh [train] [evaluate]      (both when none is named)
-# On 2 cores training takes about 30 minutes and the evaluation about 7, one run at a time;
+# berlin.md and turned-probe.md are made by the commands written in them. On 2 cores training
+# takes about 31 minutes and the evaluation about 7, one run at a time (more_data_setup also
+# writes the unturned dataset, the control's, which this script does not read);
 # the control's run folder must be there (committed: training/runs/more-data). The run's
 # folder, training/runs/city-rotation, is committed after training.
 set -euo pipefail

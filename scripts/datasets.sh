@@ -12,7 +12,8 @@ cities_three_scales=fixtures/movingai/Berlin_0_256.map,fixtures/movingai/Berlin_
 
 write_dataset() { # folder, city files (comma-separated), maps (2500 unless given), rotate (0 or 1)
     local want names maps=${3:-2500} rotate=${4:-0} flags=()
-    (( rotate )) && flags=(--rotate-city-crops)
+    [[ $rotate == [01] ]] || { echo "write_dataset: rotate '$rotate'; expected 0 or 1" >&2; return 2; }
+    [[ $rotate == 1 ]] && flags=(--rotate-city-crops)
     want="$(tr ',' '\n' <<<"$2" | xargs -n1 basename | paste -sd, -) $maps $rotate"
     names=$(python3 -c 'import json,sys; i=json.load(open(sys.argv[1])); print(",".join(i.get("cities") or []), i["maps"], int(i.get("rotate_city_crops", False)))' \
         "$1/index.json" 2>/dev/null || true)
@@ -20,7 +21,7 @@ write_dataset() { # folder, city files (comma-separated), maps (2500 unless give
     # walk-channel models read them).
     [ -f "$1/walks.npy" ] && [ -f "$1/octile_walks.npy" ] || names=
     [ "$names" = "$want" ] || target/release/cnrrt dataset --out "$1" --maps "$maps" --pairs 10 \
-        --families thin-walls,maze,curved,rooms,city-crop --cities "$2" "${flags[@]}"
+        --families thin-walls,maze,curved,rooms,city-crop --cities "$2" ${flags[@]+"${flags[@]}"}
 }
 # The shipped model's dataset: Berlin crops at 256, 512 and 1024 cells a side (2500 maps;
 # more when MAPS is given: map i has seed 10000 + i, so the first 2500 are the same).

@@ -152,6 +152,11 @@ pub enum DatasetError {
     /// City crops were asked for without a source map.
     #[error("the city-crop family needs at least one source map; pass a city map (--cities)")]
     NoCity,
+    /// Turned city crops were asked for without the city-crop family.
+    #[error(
+        "turning city crops (--rotate-city-crops) needs the city-crop family; add city-crop to --families or drop the option"
+    )]
+    RotateWithoutCityCrops,
     /// A file could not be written.
     #[error("{path}: cannot write: {source}")]
     Io {
@@ -238,6 +243,9 @@ pub fn build(
     }
     if options.families.contains(&Family::CityCrop) && options.cities.is_empty() {
         return Err(DatasetError::NoCity);
+    }
+    if options.rotate_city_crops && !options.families.contains(&Family::CityCrop) {
+        return Err(DatasetError::RotateWithoutCityCrops);
     }
     let started = Instant::now();
     let done = std::sync::atomic::AtomicUsize::new(0);

@@ -292,6 +292,14 @@ fn families_mix_in_and_regenerate_from_their_seeds() {
         serde_json::from_str(&std::fs::read_to_string(dir.join("index.json")).unwrap()).unwrap();
     let _ = std::fs::remove_dir_all(&dir);
     assert_eq!(index["rotate_city_crops"], true);
+    let no_crops = DatasetOptions {
+        families: vec![Family::Maze],
+        ..rotated
+    };
+    assert!(matches!(
+        build(&no_crops, |_| {}),
+        Err(DatasetError::RotateWithoutCityCrops)
+    ));
     let no_city = DatasetOptions {
         cities: Vec::new(),
         ..options

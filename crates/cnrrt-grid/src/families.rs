@@ -30,7 +30,8 @@ pub enum Family {
     /// 10–16 cells, and some furniture.
     Rooms,
     /// A 224×224 crop of a real city map (Moving AI street maps), at a random offset and
-    /// in one of the 8 orientations of the square.
+    /// in one of the 8 orientations of the square ([`city_crop`]), or turned by any angle
+    /// ([`rotated_city_crop`]).
     CityCrop,
 }
 
@@ -665,41 +666,78 @@ mod tests {
         assert_eq!(folded, [2, 2, 1, 0, 0, 1, 2, 2, 1, 0, 0, 1]);
     }
 
+    /// How many of a 224×224 grid's rows (or columns) are wholly free.
+    fn free_lines(grid: &OccupancyGrid, by_rows: bool) -> usize {
+        (0..224)
+            .filter(|&i| {
+                (0..224).all(|j| {
+                    let cell = if by_rows {
+                        grid.get(i, j)
+                    } else {
+                        grid.get(j, i)
+                    };
+                    cell == Some(false)
+                })
+            })
+            .count()
+    }
+
     #[test]
-    fn rotated_crops_keep_the_source_density_and_give_a_hidden_query() {
-        // Bars of a known density, turned by any angle, keep their density, and the crop
-        // is not the plain crop of the same seed.
+    fn rotated_crops_are_turned_keep_the_density_and_give_a_hidden_query() {
+        // Bars along the rows, 3 cells thick every 10, with a gap of 9 cells every 37: in a
+        // plain crop (one of the square's orientations) 7 rows in 10, or 7 columns in 10, are
+        // wholly free. A turned crop keeps the bars' density but crosses them, so almost no
+        // row or column is free.
         let opts = GeneratorOptions::default();
-        let stripes = OccupancyGrid::from_fn(256, 256, |r, c| r % 10 < 3 && c % 37 > 8).unwrap();
+        let bars = OccupancyGrid::from_fn(256, 256, |r, c| r % 10 < 3 && c % 37 > 8).unwrap();
         for seed in 0..6 {
-            let m = rotated_city_crop(&stripes, seed, &opts).unwrap();
+            let m = rotated_city_crop(&bars, seed, &opts).unwrap();
             assert_eq!((m.raw.width(), m.raw.height()), (224, 224));
             assert!(m.planning.is_valid_point(&m.start) && m.planning.is_valid_point(&m.goal));
             assert!((m.goal - m.start).norm() >= opts.min_distance);
             assert!(!m.planning.is_valid_segment(&m.start, &m.goal));
-            // The bars are no longer on the axes (a turn of a multiple of 90° is drawn with
-            // probability 0), so the crop differs from the plain one.
-            let plain = city_crop(&stripes, seed, &opts).unwrap();
-            assert_ne!(m.raw, plain.raw);
+            // Only a turn within a few degrees of a quarter turn would leave many lines between
+            // two bars; none of these six seeds draws one.
+            let (rows, columns) = (free_lines(&m.raw, true), free_lines(&m.raw, false));
+            assert!(
+                rows < 40 && columns < 40,
+                "seed {seed}: {rows} {columns} free"
+            );
+            let plain = city_crop(&bars, seed, &opts).unwrap();
+            let plain_free = free_lines(&plain.raw, true).max(free_lines(&plain.raw, false));
+            assert!(
+                plain_free > 140,
+                "seed {seed}: the plain crop has {plain_free} free lines"
+            );
+            let cell = |r, c| m.raw.get(r, c) == Some(true);
             let occupied = (0..224)
                 .flat_map(|r| (0..224).map(move |c| (r, c)))
-                .filter(|&(r, c)| m.raw.get(r, c) == Some(true))
+                .filter(|&(r, c)| cell(r, c))
                 .count();
-            // About 3/10 · 28/37 of the cells are occupied in the source; any turn keeps that
-            // share within a few points.
+            // 3/10 · 28/37 of the source is occupied; any turn keeps that share within a few
+            // points.
             let share = occupied as f64 / (224.0 * 224.0);
             assert!(
                 (share - 0.3 * 28.0 / 37.0).abs() < 0.05,
                 "seed {seed}: {share}"
             );
         }
-        let full = OccupancyGrid::from_fn(256, 256, |_, _| false).unwrap();
-        let crop = |seed| rotated_city_crop(&full, seed, &opts);
-        // An empty source gives an empty crop; its query then has a straight line, so no
-        // hidden query exists and the typed error comes back, never a panic.
-        assert!(crop(1).is_err());
-        let small = OccupancyGrid::from_fn(100, 300, |_, _| false).unwrap();
-        assert!(rotated_city_crop(&small, 1, &opts).is_err());
+        // An empty source gives an empty crop, whose query has a straight line: no hidden
+        // query exists, and the typed error comes back, never a panic.
+        let empty = OccupancyGrid::from_fn(256, 256, |_, _| false).unwrap();
+        assert!(matches!(
+            rotated_city_crop(&empty, 1, &opts),
+            Err(GenerateError::NoFamilyPair { .. })
+        ));
+        // A source narrower than the crop is refused before anything is drawn.
+        let narrow = OccupancyGrid::from_fn(100, 300, |r, _| r % 10 < 3).unwrap();
+        assert!(matches!(
+            rotated_city_crop(&narrow, 1, &opts),
+            Err(GenerateError::InvalidOption {
+                field: "source",
+                ..
+            })
+        ));
     }
 
     #[test]
