@@ -11,9 +11,7 @@
 # Its run folder, training/runs/city-ceiling, is committed after training.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-source scripts/pythons.sh   # py (PY) trains, cnrrt_py (CNRRT_PY) plans; both checked
-source scripts/fifth_comparison.sh   # fifth_model, pool_fifth, fifth_samples
-source scripts/trial.sh   # trial_stages
+source scripts/trial.sh   # trial_stages; py, cnrrt_py, fifth_model, compare_with_fifth, pool_fifth
 source scripts/datasets.sh   # write_dataset
 trial_stages "train evaluate" "train evaluate" "$@"
 out=training/runs/city-ceiling

@@ -16,15 +16,8 @@
 # folder, training/runs/city-oversample, is committed after training.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-source scripts/pythons.sh   # py (PY) trains, cnrrt_py (CNRRT_PY) plans; both checked
-source scripts/fifth_comparison.sh   # fifth_model, compare_with_fifth, pool_fifth, fifth_samples
-source scripts/trial.sh   # trial_stages, more_data_setup, train_more_data
-trial_stages "train evaluate" "train evaluate" "$@"
-out=training/runs/city-oversample
-control=training/runs/more-data
-results=docs/results/city-oversample
-mkdir -p $out $results/candidates
-more_data_setup
+source scripts/trial.sh   # py, cnrrt_py, fifth_model, compare_with_fifth, pool_fifth, more_data_trial, train_more_data
+more_data_trial city-oversample "$@"   # sets out, control, results
 for stage in $stages; do
     case $stage in
     train)

@@ -22,13 +22,23 @@ def city_crop_queries(seed: int, count: int, names=CITIES):
         city = cities[done % len(cities)]
         r0, c0 = rng.integers(0, city.shape[0] - 224 + 1, 2)
         m = cnrrt.Map(city[r0:r0 + 224, c0:c0 + 224], 2.0)
-        ys, xs = np.nonzero(~m.planning)
-        i, j = rng.integers(0, len(xs), 2)
-        s, g = (int(xs[i]), int(ys[i])), (int(xs[j]), int(ys[j]))
-        if math.dist(s, g) < 100:
-            continue
-        labels = m.lta_star(s, g)
-        if not labels.success or len(labels.waypoints) == 0:
+        query = draw_query(m, rng, 100)
+        if query is None:
             continue
         done += 1
-        yield m, s, g, labels
+        yield (m, *query)
+
+
+def draw_query(m, rng, min_distance: float):
+    """(start, goal, LTA* labels) between two random free cells of the prepared map `m` at
+    least `min_distance` apart that LTA* joins with at least one waypoint, or None when the
+    one pair drawn from `rng` is not such a pair."""
+    ys, xs = np.nonzero(~m.planning)
+    i, j = rng.integers(0, len(xs), 2)
+    s, g = (int(xs[i]), int(ys[i])), (int(xs[j]), int(ys[j]))
+    if math.dist(s, g) < min_distance:
+        return None
+    labels = m.lta_star(s, g)
+    if not labels.success or len(labels.waypoints) == 0:
+        return None
+    return s, g, labels

@@ -18,15 +18,8 @@
 # folder, training/runs/city-rotation, is committed after training.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-source scripts/pythons.sh   # py (PY) trains, cnrrt_py (CNRRT_PY) plans; both checked
-source scripts/fifth_comparison.sh   # fifth_model, compare_with_fifth, pool_fifth, fifth_samples
-source scripts/trial.sh   # trial_stages, more_data_setup, train_more_data
-trial_stages "train evaluate" "train evaluate" "$@"
-out=training/runs/city-rotation
-control=training/runs/more-data
-results=docs/results/city-rotation
-mkdir -p $out $results/candidates
-more_data_setup
+source scripts/trial.sh   # py, cnrrt_py, fifth_model, compare_with_fifth, pool_fifth, more_data_trial, train_more_data
+more_data_trial city-rotation "$@"   # sets out, control, results
 data=target/dataset-40k-rotated   # train_more_data reads `data`
 dataset_three_scales_rotated $data 4000
 for stage in $stages; do

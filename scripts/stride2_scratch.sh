@@ -14,9 +14,7 @@
 # 42f7b7a), so the script reruns the same experiment after the shipped model changes.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-source scripts/pythons.sh   # py (PY) trains, cnrrt_py (CNRRT_PY) plans; both checked
-source scripts/fifth_comparison.sh   # compare_with_fifth
-source scripts/trial.sh   # trial_stages
+source scripts/trial.sh   # trial_stages; py, cnrrt_py, fifth_model, compare_with_fifth, pool_fifth
 trial_stages "part1 part2 evaluate" "part1 part2 evaluate" "$@"
 out=training/runs/stride2-scratch
 results=docs/results/stride2-scratch

@@ -1,15 +1,22 @@
-# Sourced by the trial scripts (scripts/stride2_scratch.sh, more_data.sh, city_oversample.sh):
+# Sourced by the trial scripts (scripts/stride2_scratch.sh, more_data.sh, city_oversample.sh,
+# city_rotation.sh, city_ceiling.sh); sources scripts/pythons.sh (py, cnrrt_py, both checked)
+# and scripts/fifth_comparison.sh (fifth_model, compare_with_fifth, pool_fifth, fifth_samples):
 #   trial_stages "ALLOWED" "DEFAULT" ARGS...   sets `stages` to ARGS (DEFAULT when none) and
 #                                              stops the script with exit 2 on a stage not in
 #                                              ALLOWED, before anything builds or trains
 #   more_data_setup                            builds the dataset writer and the benchmarks,
 #                                              writes the 4000-map dataset (sets `data`) and the
 #                                              fifth model (sets `fifth`)
+#   more_data_trial NAME [ARGS...]              trial_stages "train evaluate" for ARGS, then
+#                                              sets out (training/runs/NAME), control (the
+#                                              more-data run) and results (docs/results/NAME),
+#                                              makes their folders and runs more_data_setup
 #   train_more_data OUT [TRAIN.PY ARGS...]     the more-data trial's training: the fifth model,
 #                                              epochs 27–32 at 3·10⁻⁴ on that dataset with its
 #                                              loss, exported at validation recall 0.98, into OUT
 #                                              (log in OUT/train.log)
-# Needs scripts/pythons.sh (py) and scripts/fifth_comparison.sh (fifth_model) sourced first.
+source scripts/pythons.sh
+source scripts/fifth_comparison.sh
 trial_stages() {
     local allowed=$1 default=$2 stage
     shift 2
@@ -26,6 +33,16 @@ more_data_setup() {
     data=target/dataset-40k
     dataset_three_scales $data 4000
     fifth_model
+}
+more_data_trial() {
+    local name=$1
+    shift
+    trial_stages "train evaluate" "train evaluate" "$@"
+    out=training/runs/$name
+    control=training/runs/more-data
+    results=docs/results/$name
+    mkdir -p "$out" "$results/candidates"
+    more_data_setup
 }
 train_more_data() {
     local out=$1

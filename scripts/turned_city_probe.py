@@ -14,13 +14,13 @@ is the training city; Boston and Paris are held out. The same numpy seed gives e
 own queries (the generator restarts for each). Prints a markdown table.
 """
 import argparse
-import math
 import statistics
 
 import numpy as np
 import cnrrt
 from scipy import ndimage
 
+from city_queries import draw_query
 from city_region_probe import paired
 
 OUTSIDE = 2  # the turned map's cells outside the source
@@ -44,16 +44,11 @@ def turned_queries(city: str, degrees: float, seed: int, count: int, size: int):
         if (crop == OUTSIDE).any():
             continue
         m = cnrrt.Map(crop == 1, 2.0)
-        ys, xs = np.nonzero(~m.planning)
-        i, j = rng.integers(0, len(xs), 2)
-        s, g = (int(xs[i]), int(ys[i])), (int(xs[j]), int(ys[j]))
-        if math.dist(s, g) < 0.45 * size:
-            continue
-        labels = m.lta_star(s, g)
-        if not labels.success or len(labels.waypoints) == 0:
+        query = draw_query(m, rng, 0.45 * size)
+        if query is None:
             continue
         done += 1
-        yield m, s, g, labels
+        yield (m, *query)
 
 
 def main():

@@ -197,15 +197,7 @@ pub fn city_crop(
     seed: u64,
     options: &GeneratorOptions,
 ) -> Result<FamilyMap, GenerateError> {
-    check_options(options)?;
-    let (w, h) = (options.width, options.height);
-    if source.width() < w || source.height() < h {
-        return Err(GenerateError::InvalidOption {
-            field: "source",
-            value: format!("{}x{}", source.width(), source.height()),
-            expected: "a source map at least as large as the crop",
-        });
-    }
+    let (w, h) = check_crop_source(source, options)?;
     let mut rng = SeededRng::new(seed ^ Family::CityCrop.salt());
     let draw = |rng: &mut SeededRng| {
         let c0 = rng.index(source.width() - w + 1);
@@ -258,15 +250,7 @@ pub fn rotated_city_crop(
     seed: u64,
     options: &GeneratorOptions,
 ) -> Result<FamilyMap, GenerateError> {
-    check_options(options)?;
-    let (w, h) = (options.width, options.height);
-    if source.width() < w || source.height() < h {
-        return Err(GenerateError::InvalidOption {
-            field: "source",
-            value: format!("{}x{}", source.width(), source.height()),
-            expected: "a source map at least as large as the crop",
-        });
-    }
+    let (w, h) = check_crop_source(source, options)?;
     let mut rng = SeededRng::new(seed ^ Family::CityCrop.salt() ^ ROTATED_SALT);
     let draw = |rng: &mut SeededRng| {
         let angle = rng.uniform(0.0, 2.0 * PI);
@@ -301,6 +285,23 @@ pub fn rotated_city_crop(
         )
     };
     pick_query(Family::CityCrop, seed, options, &mut rng, draw)
+}
+
+/// Checks the options and that `source` holds a crop of their size; gives that size.
+fn check_crop_source(
+    source: &OccupancyGrid,
+    options: &GeneratorOptions,
+) -> Result<(usize, usize), GenerateError> {
+    check_options(options)?;
+    let (w, h) = (options.width, options.height);
+    if source.width() < w || source.height() < h {
+        return Err(GenerateError::InvalidOption {
+            field: "source",
+            value: format!("{}x{}", source.width(), source.height()),
+            expected: "a source map at least as large as the crop",
+        });
+    }
+    Ok((w, h))
 }
 
 /// Separates the rotated crops' random stream from the plain crops' of the same seed.
