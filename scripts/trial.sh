@@ -7,7 +7,7 @@
 #   more_data_setup                            builds the dataset writer and the benchmarks,
 #                                              writes the 4000-map dataset (sets `data`) and the
 #                                              fifth model (sets `fifth`)
-#   more_data_trial NAME [ARGS...]              trial_stages "train evaluate" for ARGS, then
+#   more_data_trial NAME [ARGS...]             trial_stages "train evaluate" for ARGS, then
 #                                              sets out (training/runs/NAME), control (the
 #                                              more-data run) and results (docs/results/NAME),
 #                                              makes their folders and runs more_data_setup
