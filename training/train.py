@@ -191,6 +191,39 @@ def export(net, out: Path, data: Dataset, offset):
     return path, max_diff
 
 
+def of_kind(idx, data, kind, option, ap):
+    """The training samples `idx` whose map is of `kind` (a family such as city-crop, or a
+    density); an error naming `option` when there are none."""
+    known = sorted({k for k in data.kind[idx] if k is not None})
+    if kind not in known:
+        ap.error(f"{option}: the dataset has no training maps of kind '{kind}'; it has {', '.join(known) or 'no recorded kinds'}")
+    return idx[data.kind[idx] == kind]
+
+
+def only_kind(data, kind, train_idx, val_idx, test_idx, ap):
+    """The three splits cut to the maps of `kind` (--only). The dataset's splits go by map
+    number, so a kind the generator's cycle never puts in one split (city crops, in a dataset
+    of the three densities and that one family, have no validation maps) takes that split from
+    its training maps instead: every ninth of its training maps, by map number, moves to it."""
+    option = f"--only {kind}"
+    train_idx = of_kind(train_idx, data, kind, option, ap)
+    splits = {}
+    for name, idx in (("validation", val_idx), ("test", test_idx)):
+        if any(k == kind for k in data.kind[idx]):
+            splits[name] = idx[data.kind[idx] == kind]
+    for name in ("validation", "test"):
+        if name not in splits:
+            maps = np.unique(data.samples[train_idx, 0])
+            moved = maps[8::9]
+            if len(moved) == 0:
+                ap.error(f"{option}: too few training maps of kind '{kind}' ({len(maps)}) to give a {name} split")
+            taken = np.isin(data.samples[train_idx, 0], moved)
+            splits[name], train_idx = train_idx[taken], train_idx[~taken]
+            print(f"{option}: the dataset's {name} split has no maps of this kind; "
+                  f"{len(moved)} of its {len(maps)} training maps (every ninth) form it", flush=True)
+    return train_idx, splits["validation"], splits["test"]
+
+
 def oversampled(train_idx, data, spec, ap):
     """`train_idx` with each sample of the map kind `spec` names (KIND=K) repeated K times, so
     an epoch draws it K times. The BCE's positive weights are then those of the drawn mix; the
@@ -199,10 +232,7 @@ def oversampled(train_idx, data, spec, ap):
     kind, _, times = spec.partition("=")
     if not times.isdecimal() or int(times) < 1:
         ap.error(f"--oversample {spec}: expected KIND=K with K a whole number of at least 1, e.g. city-crop=3")
-    known = sorted({k for k in data.kind[train_idx] if k is not None})
-    if kind not in known:
-        ap.error(f"--oversample {spec}: the dataset has no training maps of kind '{kind}'; it has {', '.join(known) or 'no recorded kinds'}")
-    chosen = train_idx[data.kind[train_idx] == kind]
+    chosen = of_kind(train_idx, data, kind, f"--oversample {spec}", ap)
     times = int(times)
     print(f"oversample: {len(chosen)} training samples of kind {kind}, each drawn {times}× an epoch", flush=True)
     return np.concatenate([train_idx] + [chosen] * (times - 1))
@@ -240,6 +270,9 @@ def main():
                     help="draw each training sample of this map kind (a family such as city-crop, or a density) K times an epoch; "
                     "not kept in the checkpoint, so give it again to each resumed part "
                     "(docs/decisions.md, \"City crops drawn three times\")")
+    ap.add_argument("--only", default=None, metavar="KIND",
+                    help="train, calibrate and test on the maps of this kind only (a family such as city-crop, or a density); "
+                    "not kept in the checkpoint (docs/decisions.md, \"The evaluation cities alone\")")
     ap.add_argument("--max-minutes", type=float, default=0, help="stop after the epoch that ends past this (0: no limit)")
     ap.add_argument("--lr", type=float, default=None,
                     help="Adam's learning rate (default: 1e-3, the paper's; a resumed part keeps its checkpoint's)")
@@ -270,6 +303,8 @@ def main():
     in_channels = max(resumed.get("in_channels", 3) if resumed else 3, asked)
     data = Dataset(args.data, channels=in_channels)
     train_idx, val_idx, test_idx = (data.indices(s) for s in ("train", "val", "test"))
+    if args.only:
+        train_idx, val_idx, test_idx = only_kind(data, args.only, train_idx, val_idx, test_idx, ap)
     if args.limit:
         train_idx = train_idx[: args.limit]
     train_samples = len(train_idx)  # before oversampling: the draws of an epoch are len(train_idx)
@@ -448,6 +483,8 @@ def main():
             # Each epoch's draws: the training samples, those of --oversample's kind K times.
             "train_draws": int(len(train_idx)),
             "oversample": args.oversample,
+            # With --only, every split holds that kind's maps alone.
+            "only": args.only,
             "val_samples": int(len(val_idx)),
             "test_samples": int(len(test_idx)),
             "first_seed": data.index["first_seed"],

@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# The evaluation cities alone: a ceiling, never a candidate (docs/decisions.md, "The evaluation
+# cities alone"). A dataset of 6000 maps whose 1500 city crops are cut from Boston_0_256 and
+# Paris_0_256 (the held-out cities), trained on with `train.py --only city-crop`: every split
+# holds city crops only, the validation split every ninth training map (the generator's cycle
+# puts none of them in it). Two networks, each eight more epochs from its own checkpoint
+# at 3·10⁻⁴ with the corner term, exported at validation recall 0.98:
+#   stride4   the fifth model (stride 4, base 16), epochs 27–34
+#   stride2   the stride-2 network of base 8 (scripts/stride2_scratch.sh), epochs 27–34
+# then 200 fresh crops of Boston and Paris (numpy seed 99601), paper profile, 20 seeds, with
+# the fifth model and both:
+#   scripts/city_only.sh [stride4] [stride2] [evaluate]      (all three when none is named)
+# On 2 cores writing the dataset takes about 9 minutes, each training about 35 and the
+# evaluation about 4, one run at a time. The run folders, training/runs/city-only and
+# training/runs/city-only-stride2, are committed after training.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+source scripts/trial.sh   # trial_stages; py, cnrrt_py, fifth_model
+source scripts/datasets.sh   # write_dataset
+trial_stages "stride4 stride2 evaluate" "stride4 stride2 evaluate" "$@"
+results=docs/results/city-only
+data=target/dataset-cities-only
+mkdir -p $results
+cargo build --release -p cnrrt-cli   # the dataset's writer
+write_dataset $data fixtures/movingai/Boston_0_256.map,fixtures/movingai/Paris_0_256.map 6000 0 city-crop
+fifth_model
+train_cities() { # out, checkpoint to continue
+    mkdir -p "$1"
+    $py -u training/train.py --data $data --only city-crop --out "$1" --resume "$2" --walk-channel \
+        --corner-weight 1 --lr 3e-4 --epochs 34 --recall-target 0.98 2>&1 | tee "$1/train.log"
+}
+for stage in $stages; do
+    case $stage in
+    stride4) train_cities training/runs/city-only $fifth/checkpoint.pt ;;
+    stride2) train_cities training/runs/city-only-stride2 training/runs/stride2-scratch/checkpoint.pt ;;
+    evaluate)
+        models=($fifth/guidance.onnx training/runs/city-only/guidance.onnx training/runs/city-only-stride2/guidance.onnx)
+        { echo "# The fifth model and the networks trained on Boston and Paris alone"
+          echo
+          echo "Regenerate: \`scripts/city_only.sh evaluate\` (runs \`scripts/city_models.py ${models[*]} --by-city --seed 99601 --queries 200\`). The second and third models trained on crops of these two cities only (docs/decisions.md, \"The evaluation cities alone\")."
+          echo
+          $cnrrt_py scripts/city_models.py "${models[@]}" --by-city --seed 99601 --queries 200
+        } > $results/held-out.md ;;
+    esac
+done
