@@ -21,7 +21,7 @@ import scipy.sparse
 import scipy.sparse.csgraph
 import cnrrt
 
-from city_queries import CITIES, city_crop_queries
+from city_queries import city_crop_queries
 from city_region_probe import LABEL_RADIUS, discs, paired
 
 RADII = (4, 6, 9)
@@ -99,32 +99,41 @@ def taut_bends(occupied, walk):
     return np.array(points[1:-1])
 
 
+def taut_route(prepared, start, goal, labels):
+    """(bends, length over LTA*'s, LTA* waypoints within the label's radius of a bend) of the
+    query's taut walk; no bends and a ratio of None when no walk joins start and goal."""
+    occupied = prepared.planning.astype(bool)
+    walk = cheapest_walk(occupied, start, goal)
+    if walk is None:
+        return np.zeros((0, 2)), None, 0
+    bends = taut_bends(occupied, walk)
+    taut = np.vstack([start, *bends, goal]) if len(bends) else np.array([start, goal], float)
+    ratio = float(np.linalg.norm(np.diff(taut, axis=0), axis=1).sum()) / labels.length
+    cells = np.rint(labels.waypoints).astype(int)
+    near = discs(occupied.shape, bends, LABEL_RADIUS)[cells[:, 1], cells[:, 0]]
+    return bends, ratio, int(near.sum())
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--seed", type=int, required=True)
     ap.add_argument("--queries", type=int, default=100)
     ap.add_argument("--seeds", type=int, default=20)
-    ap.add_argument("--cities", nargs="+", default=list(CITIES))
     args = ap.parse_args()
     model = cnrrt.Model()
     seeds = range(args.seeds)
-    rows, waypoint_count, no_walk, bend_count, ratios, whole = {}, 0, 0, 0, [], 0
-    for prepared, start, goal, labels in city_crop_queries(args.seed, args.queries, args.cities):
-        occupied = prepared.planning.astype(bool)
+    rows, waypoint_count, bend_count, ratios, whole = {}, 0, 0, [], 0
+    for prepared, start, goal, labels in city_crop_queries(args.seed, args.queries):
         waypoint_cells = np.rint(labels.waypoints).astype(int)
         waypoint_count += len(waypoint_cells)
         cx, cy = prepared.corners[:, 0], prepared.corners[:, 1]
         label = labels.waypoint_mask.astype(bool)
         region = prepared.plan(start, goal, "convex-neural-rrt-star", 0, profile="paper", model=model).region
-        walk = cheapest_walk(occupied, start, goal)
-        bends = taut_bends(occupied, walk) if walk is not None else np.zeros((0, 2))
-        no_walk += walk is None
+        bends, ratio, near = taut_route(prepared, start, goal, labels)
         bend_count += len(bends)
-        if walk is not None:
-            taut = np.vstack([start, *bends, goal]) if len(bends) else np.array([start, goal], float)
-            ratios.append(float(np.linalg.norm(np.diff(taut, axis=0), axis=1).sum()) / labels.length)
-            near = discs(label.shape, bends, LABEL_RADIUS)[waypoint_cells[:, 1], waypoint_cells[:, 0]]
-            whole += bool(near.all())
+        if ratio is not None:
+            ratios.append(ratio)
+            whole += near == len(waypoint_cells)
         regions = [(f"label (discs of radius {LABEL_RADIUS})", label), ("model (shipped)", region)]
         for r in RADII:
             around = discs(label.shape, bends, r)
@@ -139,9 +148,9 @@ def main():
             row["corners"] += int(inside[cy, cx].sum())
             row["covered"] += int(inside[waypoint_cells[:, 1], waypoint_cells[:, 0]].sum())
     names = list(rows)
-    print(f"{args.queries} queries on crops of {' and '.join(args.cities)} (numpy seed {args.seed}), "
+    print(f"{args.queries} queries on crops of Boston and Paris (numpy seed {args.seed}), "
           f"{waypoint_count} LTA* waypoints, {bend_count / args.queries:.1f} taut-walk bends per query "
-          f"({no_walk} queries without a walk); paper profile, seeds {seeds.start}-{seeds.stop - 1}. "
+          f"({args.queries - len(ratios)} queries without a walk); paper profile, seeds {seeds.start}-{seeds.stop - 1}. "
           f"The taut walk's length over LTA*'s: median {statistics.median(ratios):.4f}, quartiles "
           f"{np.quantile(ratios, 0.25):.4f} and {np.quantile(ratios, 0.75):.4f} (its sight lines are checked at "
           f"points {SEGMENT_STEP} cells apart, so it can cut a corner LTA* may not); on {whole} of the "
