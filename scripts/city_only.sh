@@ -3,64 +3,78 @@
 # cities alone"). A dataset of 6000 maps whose 1500 city crops are cut from Boston_0_256 and
 # Paris_0_256 (the held-out cities), trained on with `train.py --only city-crop`: every split
 # holds city crops only, the validation split every ninth training map (the generator's cycle
-# puts none of them in it). Two networks trained on from their own checkpoints at 3·10⁻⁴ with
-# the corner term, exported at validation recall 0.98:
-#   stride4   the fifth model (stride 4, base 16), epochs 27–34
-#   stride2   the stride-2 network of base 8 (scripts/stride2_scratch.sh), epochs 27–34
-# and one from scratch, the fifth model's network (stride 4, base 16) with its loss and the walk
-# channel from the first epoch, 18 epochs at 10⁻³ and 4 at 3·10⁻⁴ (two parts):
-#   scratch   training/runs/city-only-scratch
-# and the stride-4 network's weights exported at validation recall 0.95 and 0.90 as well
-# (no training; target/candidates/city-only-R):
-#   points
-# then 200 fresh crops of Boston and Paris (numpy seed 99601), paper profile, 20 seeds, with
-# the fifth model and all of them:
-#   scripts/city_only.sh [stride4] [stride2] [scratch] [points] [evaluate]   (all when none is named)
-# On 2 cores writing the dataset takes about 9 minutes, the stride-4 fine-tune about 25, the
-# stride-2 one about 25, the scratch run about 50 and the evaluation about 5, one run at a time. The run folders
-# (training/runs/city-only, city-only-stride2, city-only-scratch) are committed after training.
+# puts none of them in it). Networks trained on from their own checkpoints, epochs 27–34 at
+# 3·10⁻⁴ with the corner term, exported at validation recall 0.98:
+#   stride4   the fifth model (stride 4, base 16)          training/runs/city-only
+#   stride2   the stride-2 network of base 8               training/runs/city-only-stride2
+#             (scripts/stride2_scratch.sh)
+#   boston    the fifth model on Boston's crops alone      training/runs/boston-only
+#             (a 4000-map dataset, 1000 crops), so Paris is a city it has not seen
+# Exports of finished weights at lower operating points (no training; target/candidates/):
+#   points    city-only at validation recall 0.95 and 0.90, boston-only, the fifth model and
+#             the city-rotation model (scripts/city_rotation.sh) at 0.95
+# Then, paper profile, 20 seeds (scripts/city_models.py):
+#   evaluate  held-out.md: 200 fresh crops of Boston and Paris (numpy seed 99601);
+#             paris.md: 100 fresh crops of Paris (numpy seed 99607)
+#   scripts/city_only.sh [stride4] [stride2] [boston] [points] [evaluate]   (all when none is named)
+# On 2 cores writing the two datasets takes about 9 and 6 minutes, each fine-tune about 20 to
+# 25, each export about 2 and the evaluation about 8, one run at a time. The run folders are
+# committed after training.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/trial.sh   # trial_stages; py, cnrrt_py, fifth_model
-source scripts/datasets.sh   # write_dataset
-trial_stages "stride4 stride2 scratch points evaluate" "stride4 stride2 scratch points evaluate" "$@"
+source scripts/datasets.sh   # write_dataset, dataset_three_scales, dataset_three_scales_rotated
+trial_stages "stride4 stride2 boston points evaluate" "stride4 stride2 boston points evaluate" "$@"
 results=docs/results/city-only
-data=target/dataset-cities-only
+cities=target/dataset-cities-only
+boston=target/dataset-boston-only
 mkdir -p $results
 cargo build --release -p cnrrt-cli   # the dataset's writer
-write_dataset $data fixtures/movingai/Boston_0_256.map,fixtures/movingai/Paris_0_256.map 6000 0 city-crop
+write_dataset $cities fixtures/movingai/Boston_0_256.map,fixtures/movingai/Paris_0_256.map 6000 0 city-crop
+write_dataset $boston fixtures/movingai/Boston_0_256.map 4000 0 city-crop
 fifth_model
-cities_only=(--data $data --only city-crop --walk-channel --corner-weight 1)
-train_cities() { # out, checkpoint to continue, last epoch
-    mkdir -p "$1"
-    $py -u training/train.py "${cities_only[@]}" --recall-target 0.98 --out "$1" --resume "$2" --lr 3e-4 \
-        --epochs "$3" 2>&1 | tee "$1/train.log"
+candidates=target/candidates
+train_cities() { # dataset, out, checkpoint to continue
+    mkdir -p "$2"
+    $py -u training/train.py --data "$1" --only city-crop --walk-channel --corner-weight 1 --recall-target 0.98 \
+        --out "$2" --resume "$3" --lr 3e-4 --epochs 34 2>&1 | tee "$2/train.log"
+}
+export_at() { # recall target, dataset, checkpoint, its last epoch, out, [--only city-crop]
+    # --epochs is the checkpoint's last: no epoch runs, the weights are calibrated and exported.
+    $py -u training/train.py --data "$2" --resume "$3" --epochs "$4" --out "$5" --walk-channel --corner-weight 1 \
+        --recall-target "$1" "${@:6}"
 }
 for stage in $stages; do
     case $stage in
-    stride4) train_cities training/runs/city-only $fifth/checkpoint.pt 34 ;;
-    stride2) train_cities training/runs/city-only-stride2 training/runs/stride2-scratch/checkpoint.pt 34 ;;
-    scratch)
-        out=training/runs/city-only-scratch
-        mkdir -p $out
-        $py -u training/train.py "${cities_only[@]}" --recall-target 0.98 --out $out --stem-stride 4 --base 16 --epochs 18 2>&1 | tee $out/part1.log
-        $py -u training/train.py "${cities_only[@]}" --recall-target 0.98 --out $out --resume $out/checkpoint.pt --lr 3e-4 --epochs 22 \
-            2>&1 | tee $out/part2.log ;;
+    stride4) train_cities $cities training/runs/city-only $fifth/checkpoint.pt ;;
+    stride2) train_cities $cities training/runs/city-only-stride2 training/runs/stride2-scratch/checkpoint.pt ;;
+    boston) train_cities $boston training/runs/boston-only $fifth/checkpoint.pt ;;
     points)
         for recall in 0.95 0.90; do
-            # --epochs 34 is the checkpoint's last: no epoch runs, the weights are exported.
-            $py -u training/train.py "${cities_only[@]}" --recall-target $recall --out target/candidates/city-only-$recall \
-                --resume training/runs/city-only/checkpoint.pt --epochs 34
-        done ;;
+            export_at $recall $cities training/runs/city-only/checkpoint.pt 34 $candidates/city-only-$recall --only city-crop
+        done
+        export_at 0.95 $boston training/runs/boston-only/checkpoint.pt 34 $candidates/boston-only-0.95 --only city-crop
+        dataset_three_scales target/dataset
+        export_at 0.95 target/dataset $fifth/checkpoint.pt 26 $candidates/fifth-0.95
+        dataset_three_scales_rotated target/dataset-40k-rotated 4000
+        export_at 0.95 target/dataset-40k-rotated training/runs/city-rotation/checkpoint.pt 32 $candidates/city-rotation-0.95 ;;
     evaluate)
-        models=($fifth/guidance.onnx training/runs/city-only/guidance.onnx target/candidates/city-only-0.95/guidance.onnx
-                target/candidates/city-only-0.90/guidance.onnx training/runs/city-only-stride2/guidance.onnx
-                training/runs/city-only-scratch/guidance.onnx)
-        { echo "# The fifth model and the networks trained on Boston and Paris alone"
-          echo
-          echo "Regenerate: \`scripts/city_only.sh evaluate\` (runs \`scripts/city_models.py ${models[*]} --by-city --seed 99601 --queries 200\`). Every model but the first trained on crops of these two cities only (docs/decisions.md, \"The evaluation cities alone\")."
-          echo
-          $cnrrt_py scripts/city_models.py "${models[@]}" --by-city --seed 99601 --queries 200
-        } > $results/held-out.md ;;
+        held_out=($fifth/guidance.onnx $candidates/fifth-0.95/guidance.onnx training/runs/city-rotation/guidance.onnx
+                  $candidates/city-rotation-0.95/guidance.onnx training/runs/city-only/guidance.onnx
+                  $candidates/city-only-0.95/guidance.onnx $candidates/city-only-0.90/guidance.onnx
+                  training/runs/city-only-stride2/guidance.onnx)
+        paris=($fifth/guidance.onnx $candidates/fifth-0.95/guidance.onnx training/runs/boston-only/guidance.onnx
+               $candidates/boston-only-0.95/guidance.onnx training/runs/city-only/guidance.onnx
+               $candidates/city-only-0.95/guidance.onnx)
+        for set in "held-out 99601 200 Boston Paris" "paris 99607 100 Paris"; do
+            read -r name seed queries names <<<"$set"
+            if [ "$name" = held-out ]; then models=("${held_out[@]}"); flags=(--by-city); else models=("${paris[@]}"); flags=(); fi
+            { echo "# Models trained on Berlin and on the evaluation cities, at two operating points, on crops of ${names// / and }"
+              echo
+              echo "Regenerate: \`scripts/city_only.sh evaluate\` (runs \`scripts/city_models.py ${models[*]} ${flags[*]} --seed $seed --queries $queries --cities $names\`). city-only trained on crops of Boston and Paris alone, boston-only on Boston's alone; fifth-0.95, city-rotation-0.95 and the others named by a recall are the same weights exported at that validation recall (docs/decisions.md, \"The evaluation cities alone\")."
+              echo
+              $cnrrt_py scripts/city_models.py "${models[@]}" ${flags[@]+"${flags[@]}"} --seed $seed --queries $queries --cities $names
+            } > $results/$name.md
+        done ;;
     esac
 done
