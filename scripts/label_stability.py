@@ -6,13 +6,15 @@ region for one route then misses the other's waypoints, however good it is.
 
     .venv/bin/python scripts/label_stability.py --seed S [--queries 100]
 
-For each set: the generated families, test-split queries of the shipped dataset
-(`target/dataset`, written by scripts/datasets.sh; planning grids, so margin 0 here), the first
-QUERIES of each kind with at least one waypoint; the city crops, scripts/city_queries.py's
-queries of Boston and Paris from numpy seed S. Per query the start moves to one of its 8
-neighbours (seeded by S; free, LTA* reaches the goal from it). Printed per set: the share of the
-original path's waypoints within the label's radius (6) of a waypoint of the moved query's path,
-the share of queries whose every waypoint is, and the length change.
+For each set: the generated maps, test-split queries of the shipped dataset (`target/dataset`,
+written by scripts/datasets.sh; planning grids, so margin 0 here), the first QUERIES of each
+kind with at least one waypoint (that split holds medium, thin-walls and curved maps only, and
+its city crops are left to the next set); the city crops, scripts/city_queries.py's queries of
+Boston and Paris from numpy seed S. Per query the start moves to one of its 8 neighbours
+(seeded by S; free, LTA* reaches the goal from it). Printed per set: the share of the original
+path's waypoints within the label's radius (6) of a waypoint of the moved query's path (one
+way: waypoints only the moved path has are not counted), the share of queries whose every
+waypoint is, and the length change (the one-cell move included).
 """
 import argparse
 import json

@@ -76,9 +76,10 @@ def sees(occupied, a, b):
 
 
 def taut_bends(occupied, walk):
-    """The bends of `walk` pulled taut: greedily the farthest walk cell each anchor sees, then
-    each bend dropped while its neighbours see each other."""
-    points, anchor, i = [walk[0]], 0, 1
+    """The bends of `walk` pulled taut: from each anchor, the farthest walk cell it sees
+    (looking up to 8 cells past the last one it sees), then each bend dropped while its
+    neighbours see each other. A walk that needs no bend gives none (an empty region)."""
+    points, anchor = [walk[0]], 0
     while anchor < len(walk) - 1:
         far = anchor + 1
         for j in range(anchor + 1, len(walk)):

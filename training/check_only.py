@@ -44,9 +44,23 @@ def main():
     city_train_maps = sorted(set(data.samples[idx["train"], 0].tolist()) & set(np.nonzero(np.array(kinds) == "city-crop")[0].tolist()))
     assert sorted(maps[1]) == city_train_maps[8::9], (maps[1], city_train_maps)
     assert maps[2] == {m for m in range(100) if m % 10 == 9 and kinds[m] == "city-crop"}, maps[2]
-    # A kind the splits all hold keeps them as they are.
+    # Sparse maps (every fourth from 0) have validation maps, which stay, and no test maps, so
+    # the test split is every ninth of their training maps.
     train, val, test = only_kind(data, "sparse", idx["train"], idx["val"], idx["test"], Parser())
     assert set(val.tolist()) == {i for i in idx["val"] if data.kind[i] == "sparse"}
+    sparse_train_maps = sorted(m for m in range(100) if kinds[m] == "sparse" and m % 10 < 8)
+    assert sorted(set(data.samples[test, 0].tolist())) == sparse_train_maps[8::9]
+    assert not set(data.samples[train, 0].tolist()) & set(data.samples[test, 0].tolist())
+    # Too few training maps to spare a ninth is refused, naming the count.
+    small = dataset(kinds[:20])
+    split_of_small = np.array(["train"] * 8 + ["val", "test"])[small.samples[:, 0] % 10]
+    small_idx = {s: np.nonzero(split_of_small == s)[0] for s in ("train", "val", "test")}
+    try:
+        only_kind(small, "city-crop", small_idx["train"], small_idx["val"], small_idx["test"], Parser())
+    except Refused as refusal:
+        assert "too few training maps of kind 'city-crop'" in str(refusal), str(refusal)
+    else:
+        raise AssertionError("a kind with too few training maps was not refused")
     try:
         only_kind(data, "forest", idx["train"], idx["val"], idx["test"], Parser())
     except Refused as refusal:
