@@ -15,8 +15,8 @@
 #   scratch                                                training/runs/city-only-scratch
 # Exports of finished weights at lower operating points (no training; target/candidates/; the
 # committed results' exports ran these commands with their flags in another order):
-#   points    city-only at validation recall 0.95 and 0.90, boston-only, the fifth model and
-#             the city-rotation model (scripts/city_rotation.sh) at 0.95
+#   points    city-only at validation recall 0.95 and 0.90, boston-only, city-only-scratch, the
+#             fifth model and the city-rotation model (scripts/city_rotation.sh) at 0.95
 # Then, paper profile, 20 seeds (scripts/city_models.py):
 #   evaluate  held-out.md: 200 fresh crops of Boston and Paris (numpy seed 99601);
 #             paris.md: 100 fresh crops of Paris (numpy seed 99607)
@@ -66,6 +66,7 @@ for stage in $stages; do
             export_at $recall $cities training/runs/city-only/checkpoint.pt 34 $candidates/city-only-$recall --only city-crop
         done
         export_at 0.95 $boston training/runs/boston-only/checkpoint.pt 34 $candidates/boston-only-0.95 --only city-crop
+        export_at 0.95 $cities training/runs/city-only-scratch/checkpoint.pt 15 $candidates/city-only-scratch-0.95 --only city-crop
         dataset_three_scales target/dataset
         export_at 0.95 target/dataset $fifth/checkpoint.pt 26 $candidates/fifth-0.95
         dataset_three_scales_rotated target/dataset-40k-rotated 4000
@@ -74,7 +75,8 @@ for stage in $stages; do
         held_out=($fifth/guidance.onnx $candidates/fifth-0.95/guidance.onnx training/runs/city-rotation/guidance.onnx
                   $candidates/city-rotation-0.95/guidance.onnx training/runs/city-only/guidance.onnx
                   $candidates/city-only-0.95/guidance.onnx $candidates/city-only-0.90/guidance.onnx
-                  training/runs/city-only-stride2/guidance.onnx training/runs/city-only-scratch/guidance.onnx)
+                  training/runs/city-only-stride2/guidance.onnx training/runs/city-only-scratch/guidance.onnx
+                  $candidates/city-only-scratch-0.95/guidance.onnx)
         paris=($fifth/guidance.onnx $candidates/fifth-0.95/guidance.onnx training/runs/boston-only/guidance.onnx
                $candidates/boston-only-0.95/guidance.onnx training/runs/city-only/guidance.onnx
                $candidates/city-only-0.95/guidance.onnx)
