@@ -24,8 +24,8 @@
 #                                                          (all when none is named)
 # On 2 cores writing the two datasets takes about 8.5 and 5.5 minutes; the fine-tunes took
 # 24.5 (stride4), 33.3 (stride2, 16 of them its first epoch beside other work) and 11.7 minutes
-# (boston), the scratch run 20.0; each export takes about 2 and the evaluation about 8, one run at a time. The run folders are
-# committed after training.
+# (boston), the scratch run 20.0; each export takes about 2 and the evaluation about 8, one run
+# at a time. The run folders are committed after training.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/trial.sh   # trial_stages; py, cnrrt_py, fifth_model

@@ -38,7 +38,7 @@ def walk_graph(occupied):
     for dy, dx in ((0, 1), (1, 0), (1, 1), (1, -1)):
         ys = slice(0, h - dy)
         xs = slice(max(0, -dx), w - max(0, dx))
-        xs_to = slice(max(0, dx), w - max(0, -dx) if dx < 0 else w)
+        xs_to = slice(max(0, dx), w - max(0, -dx))
         a, b = free[ys, xs], free[dy:, xs_to]
         ok = a & b
         if dx and dy:
