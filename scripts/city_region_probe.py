@@ -129,6 +129,21 @@ def regions_of(prepared, start, goal, labels, region, model, rng):
     ]
 
 
+def plan_regions(rows, prepared, start, goal, regions, seeds, waypoint_cells):
+    """Plans the query with each (name, cells) of `regions` as the mask at every seed of
+    `seeds`, and adds to `rows[name]` its success share, its corners and the waypoints of
+    `waypoint_cells` ((N, 2) x, y) it covers."""
+    corner_x, corner_y = prepared.corners[:, 0], prepared.corners[:, 1]
+    for name, inside in regions:
+        mask = inside.astype(np.uint8)
+        wins = sum(prepared.plan(start, goal, "convex-neural-rrt-star", seed, profile="paper", mask=mask).success
+                   for seed in seeds)
+        row = rows.setdefault(name, {"success": [], "corners": 0, "covered": 0})
+        row["success"].append(wins / len(seeds))
+        row["corners"] += int(inside[corner_y, corner_x].sum())
+        row["covered"] += int(inside[waypoint_cells[:, 1], waypoint_cells[:, 0]].sum())
+
+
 def paired(rows, against):
     """The mean paired difference from `against`, in points, ± its 95 % half-width."""
     diffs = [a - b for a, b in zip(rows, against)]
@@ -167,14 +182,7 @@ def main():
                 path_bands += np.bincount(np.searchsorted(BANDS, distance_to_path(rest, labels.path)),
                                           minlength=len(BANDS) + 1)
 
-        for name, inside in regions:
-            mask = inside.astype(np.uint8)
-            wins = sum(prepared.plan(start, goal, "convex-neural-rrt-star", seed, profile="paper", mask=mask).success
-                       for seed in SEEDS)
-            row = rows.setdefault(name, {"success": [], "corners": 0, "covered": 0})
-            row["success"].append(wins / len(SEEDS))
-            row["corners"] += int(inside[corner_y, corner_x].sum())
-            row["covered"] += int(inside[waypoint_cells[:, 1], waypoint_cells[:, 0]].sum())
+        plan_regions(rows, prepared, start, goal, regions, SEEDS, waypoint_cells)
 
     names = list(rows)
     print("# The waypoint region on city crops: corners, waypoints and the paper profile's success\n")

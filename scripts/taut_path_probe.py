@@ -22,7 +22,7 @@ import scipy.sparse.csgraph
 import cnrrt
 
 from city_queries import city_crop_queries
-from city_region_probe import LABEL_RADIUS, discs, paired
+from city_region_probe import LABEL_RADIUS, discs, paired, plan_regions
 
 RADII = (4, 6, 9)
 SEGMENT_STEP = 0.1  # cells between the points a sight line is checked at
@@ -127,7 +127,6 @@ def main():
     for prepared, start, goal, labels in city_crop_queries(args.seed, args.queries):
         waypoint_cells = np.rint(labels.waypoints).astype(int)
         waypoint_count += len(waypoint_cells)
-        cx, cy = prepared.corners[:, 0], prepared.corners[:, 1]
         label = labels.waypoint_mask.astype(bool)
         region = prepared.plan(start, goal, "convex-neural-rrt-star", 0, profile="paper", model=model).region
         bends, ratio, near = taut_route(prepared, start, goal, labels)
@@ -140,14 +139,7 @@ def main():
             around = discs(label.shape, bends, r)
             regions += [(f"taut walk's bends, discs of radius {r}", around),
                         (f"model inside the taut walk's discs of radius {r}", region & around)]
-        for name, inside in regions:
-            mask = inside.astype(np.uint8)
-            wins = sum(prepared.plan(start, goal, "convex-neural-rrt-star", seed, profile="paper", mask=mask).success
-                       for seed in seeds)
-            row = rows.setdefault(name, {"success": [], "corners": 0, "covered": 0})
-            row["success"].append(wins / len(seeds))
-            row["corners"] += int(inside[cy, cx].sum())
-            row["covered"] += int(inside[waypoint_cells[:, 1], waypoint_cells[:, 0]].sum())
+        plan_regions(rows, prepared, start, goal, regions, seeds, waypoint_cells)
     names = list(rows)
     print(f"{args.queries} queries on crops of Boston and Paris (numpy seed {args.seed}), "
           f"{waypoint_count} LTA* waypoints, {bend_count / args.queries:.1f} taut-walk bends per query "

@@ -26,14 +26,30 @@ def dataset(kinds_of_maps, per_map=3):
     return SimpleNamespace(samples=samples, kind=np.array([kinds_of_maps[m] for m in maps], dtype=object))
 
 
+def splits_of(data):
+    """The dataset's three splits by map number, as cnrrt dataset makes them: of each ten
+    maps, eight train, then one validation, one test."""
+    split_of = np.array(["train"] * 8 + ["val", "test"])[data.samples[:, 0] % 10]
+    return [np.nonzero(split_of == s)[0] for s in ("train", "val", "test")]
+
+
+def refused(data, kind, says):
+    """Whether only_kind refuses `kind` with a message containing `says`."""
+    try:
+        only_kind(data, kind, *splits_of(data), Parser())
+    except Refused as refusal:
+        assert says in str(refusal), str(refusal)
+        return True
+    return False
+
+
 def main():
     # 100 maps cycling four kinds; by map number, 8 of each 10 train, then one val, one test
     # (as cnrrt dataset splits), so city crops (every fourth map from map 3) have test maps
     # but no validation maps.
     kinds = [("sparse", "medium", "hard", "city-crop")[m % 4] for m in range(100)]
     data = dataset(kinds)
-    split_of = np.array(["train"] * 8 + ["val", "test"])[data.samples[:, 0] % 10]
-    idx = {s: np.nonzero(split_of == s)[0] for s in ("train", "val", "test")}
+    idx = dict(zip(("train", "val", "test"), splits_of(data)))
     train, val, test = only_kind(data, "city-crop", idx["train"], idx["val"], idx["test"], Parser())
     for split in (train, val, test):
         assert len(split) and all(data.kind[i] == "city-crop" for i in split), split
@@ -52,21 +68,9 @@ def main():
     assert sorted(set(data.samples[test, 0].tolist())) == sparse_train_maps[8::9]
     assert not set(data.samples[train, 0].tolist()) & set(data.samples[test, 0].tolist())
     # Too few training maps to spare a ninth is refused, naming the count.
-    small = dataset(kinds[:20])
-    split_of_small = np.array(["train"] * 8 + ["val", "test"])[small.samples[:, 0] % 10]
-    small_idx = {s: np.nonzero(split_of_small == s)[0] for s in ("train", "val", "test")}
-    try:
-        only_kind(small, "city-crop", small_idx["train"], small_idx["val"], small_idx["test"], Parser())
-    except Refused as refusal:
-        assert "too few training maps of kind 'city-crop'" in str(refusal), str(refusal)
-    else:
-        raise AssertionError("a kind with too few training maps was not refused")
-    try:
-        only_kind(data, "forest", idx["train"], idx["val"], idx["test"], Parser())
-    except Refused as refusal:
-        assert "city-crop, hard, medium, sparse" in str(refusal), str(refusal)
-    else:
-        raise AssertionError("--only forest was not refused")
+    assert refused(dataset(kinds[:20]), "city-crop", "too few training maps of kind 'city-crop'"), \
+        "a kind with too few training maps was not refused"
+    assert refused(data, "forest", "city-crop, hard, medium, sparse"), "--only forest was not refused"
     print("only: every split holds the kind alone, a missing split comes from every ninth training map; "
           "unknown kinds refused")
 
