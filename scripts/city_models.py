@@ -18,7 +18,7 @@ import statistics
 import numpy as np
 import cnrrt
 
-from city_queries import CITIES, city_crop_queries
+from city_queries import CITIES, city_crop_queries, city_map_path
 from city_region_probe import paired
 from waypoint_bends import grazed_corners
 
@@ -32,15 +32,16 @@ def main():
     ap.add_argument("--by-city", action="store_true", help="also one table per city")
     ap.add_argument("--cities", nargs="+", default=list(CITIES),
                     help="the cities to crop, in turn (default: the held-out Boston and Paris; "
-                         "Berlin is the training city)")
+                         "Berlin is the training city), or .map files")
     args = ap.parse_args()
     # Each table pairs by query (a t interval), so each city needs two queries at least.
     if args.queries < 2 * len(args.cities) or args.seeds < 1:
         ap.error(f"--queries {args.queries} --seeds {args.seeds}: expected at least 2 queries a city "
                  f"({2 * len(args.cities)} for {len(args.cities)}) and 1 seed")
     for city in args.cities:
-        if not os.path.exists(f"fixtures/movingai/{city}_0_256.map"):
-            ap.error(f"--cities {city}: expected a city with fixtures/movingai/{city}_0_256.map")
+        if not os.path.exists(city_map_path(city)):
+            ap.error(f"--cities {city}: expected a city with fixtures/movingai/{city}_0_256.map, "
+                     f"or a .map file")
     models = [cnrrt.Model(path) for path in args.models]
     names = ["label"] + args.models
     # One entry per query and region: its success share, corners, grazed corners, covered

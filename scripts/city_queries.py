@@ -12,11 +12,17 @@ import cnrrt
 CITIES = ("Boston", "Paris")  # the queries alternate them, in this order
 
 
+def city_map_path(name: str) -> str:
+    """The map file of `name`: a Moving AI city with a `{name}_0_256.map` in
+    fixtures/movingai, or any `.map` file given by its path (scripts/street_maps.py's)."""
+    return name if name.endswith(".map") else f"fixtures/movingai/{name}_0_256.map"
+
+
 def city_crop_queries(seed: int, count: int, names=CITIES):
     """Yields `count` tuples (prepared map, start, goal, LTA* labels), the crops taken from
-    `names` (Moving AI cities with a `{name}_0_256.map` in fixtures/movingai) in turn."""
+    `names` (see `city_map_path`) in turn."""
     rng = np.random.default_rng(seed)
-    cities = [cnrrt.load_map(f"fixtures/movingai/{c}_0_256.map") for c in names]
+    cities = [cnrrt.load_map(city_map_path(c)) for c in names]
     done = 0
     while done < count:
         city = cities[done % len(cities)]

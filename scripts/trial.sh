@@ -11,6 +11,11 @@
 #                                              sets out (training/runs/NAME), control (the
 #                                              more-data run) and results (docs/results/NAME),
 #                                              makes their folders and runs more_data_setup
+#   export_at RECALL DATA CHECKPOINT EPOCH OUT [TRAIN.PY ARGS...]
+#                                              the checkpoint's weights (EPOCH its last, so no
+#                                              epoch runs) calibrated on DATA at validation
+#                                              recall RECALL and exported into OUT (the walk
+#                                              channel and the corner term, as trained)
 #   train_more_data OUT [TRAIN.PY ARGS...]     the more-data trial's training: the fifth model,
 #                                              epochs 27–32 at 3·10⁻⁴ on that dataset with its
 #                                              loss, exported at validation recall 0.98, into OUT
@@ -49,4 +54,8 @@ train_more_data() {
     shift
     $py -u training/train.py --data $data --out "$out" --resume $fifth/checkpoint.pt --walk-channel \
         --corner-weight 1 --lr 3e-4 --epochs 32 --recall-target 0.98 "$@" 2>&1 | tee "$out/train.log"
+}
+export_at() {
+    $py -u training/train.py --data "$2" --resume "$3" --epochs "$4" --out "$5" --walk-channel --corner-weight 1 \
+        --recall-target "$1" "${@:6}"
 }

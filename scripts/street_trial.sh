@@ -1,0 +1,84 @@
+#!/usr/bin/env bash
+# Procedural street maps (docs/decisions.md, "Procedural street maps"): the more-data trial
+# (scripts/more_data.sh: the fifth model, six more epochs 27–32 at 3·10⁻⁴ on a 4000-map
+# dataset, its loss, exported at validation recall 0.98) with one change: half the city
+# crops are cut from six 1024-cell street maps drawn by scripts/street_maps.py (seeds
+# 77001–77006) instead of Berlin. The city list alternates Berlin at 256, 512 and 1024 cells
+# with the street maps, so 250 of the dataset's 500 city crops are Berlin's, 250 the street
+# maps'. The more-data model is the control (its run folder is committed:
+# training/runs/more-data). Then the three models (the fifth, the control, this one):
+# inference and load time, the tuning collection and 100 fresh city crops (numpy seed 99721),
+# both for the choice, and a held-out sample of fresh seeds (99 000 upwards; for the report),
+# paired with the fifth model and with the control, and the fifth model's gap pooled over
+# its nine held-out samples:
+# The streets stage writes streets.md: the three models on 100 crops of two fresh street
+# maps (seeds 77101 and 77102, numpy seed 99723), the kind the candidate trained on but
+# other maps:
+# The points stage exports the candidate, the control and the fifth model at validation
+# recall 0.95 too (target/candidates/), and writes points.md: the six exports on the
+# streets stage's crops and on 100 fresh Boston and Paris crops (numpy seed 99725):
+#   scripts/street_trial.sh [train] [evaluate] [streets] [points]   (all four when none is named)
+# On 2 cores the street maps take about a minute, the dataset about 6, training about 31 and
+# the evaluation about 10, one run at a time. The run's folder, training/runs/street-maps, is
+# committed after training.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+source scripts/trial.sh   # py, cnrrt_py, fifth_model, compare_with_fifth, pool_fifth, trial_stages
+trial_stages "train evaluate streets points" "train evaluate streets points" "$@"
+out=training/runs/street-maps
+control=training/runs/more-data
+results=docs/results/street-maps
+mkdir -p "$out" "$results/candidates"
+cargo build --release -p cnrrt-bench -p cnrrt-cli   # the dataset's writer, the benchmarks
+source scripts/datasets.sh
+fifth_model
+streets=target/street-maps
+$cnrrt_py scripts/street_maps.py --out $streets --maps 6 --size 1024 --seed 77001
+cities=
+for k in 1 2 3 4 5 6; do
+    berlin=$(cut -d, -f$(( (k - 1) % 3 + 1 )) <<<"$cities_three_scales")
+    cities+="${cities:+,}$berlin,$streets/streets_$((77000 + k))_1024.map"
+done
+data=target/dataset-streets   # train_more_data reads `data`
+write_dataset $data "$cities" 4000
+fresh=target/street-maps-fresh   # the streets and points stages' maps, which no model trains on
+$cnrrt_py scripts/street_maps.py --out $fresh --maps 2 --size 1024 --seed 77101
+for stage in $stages; do
+    case $stage in
+    train)
+        train_more_data $out
+        cp $out/guidance.json $results/candidates/street-maps.json ;;
+    evaluate)
+        compare_with_fifth $results 99721 99000 scripts/street_trial.sh $control/guidance.onnx $out/guidance.onnx
+        # The fifth model's gap pooled over its nine held-out samples (1800 maps per set).
+        pool_fifth "${fifth_samples[@]}" docs/results/more-data/gap.json docs/results/city-oversample/gap.json \
+            docs/results/city-rotation/gap.json docs/results/city-ceiling/gap.json $results/gap.json > $results/pooled.md ;;
+    streets)
+        {
+            printf '# Fresh street maps\n\nRegenerate: `scripts/street_trial.sh streets` (about a minute). '
+            printf 'The queries of `scripts/city_queries.py`, cut from two street maps of `scripts/street_maps.py` '
+            printf 'that no model trained on (seeds 77101 and 77102, 1024 cells a side), instead of Boston and Paris.\n\n'
+            $cnrrt_py scripts/city_models.py $fifth/guidance.onnx $control/guidance.onnx $out/guidance.onnx \
+                --seed 99723 --cities $fresh/streets_77101_1024.map $fresh/streets_77102_1024.map
+        } > $results/streets.md ;;
+    points)
+        candidates=target/candidates
+        export_at 0.95 $data $out/checkpoint.pt 32 $candidates/street-maps-0.95
+        dataset_three_scales target/dataset-40k 4000
+        export_at 0.95 target/dataset-40k $control/checkpoint.pt 32 $candidates/more-data-0.95
+        dataset_three_scales target/dataset
+        export_at 0.95 target/dataset $fifth/checkpoint.pt 26 $candidates/fifth-0.95
+        models=($fifth/guidance.onnx $candidates/fifth-0.95/guidance.onnx $control/guidance.onnx
+                $candidates/more-data-0.95/guidance.onnx $out/guidance.onnx $candidates/street-maps-0.95/guidance.onnx)
+        {
+            printf '# Two operating points\n\nRegenerate: `scripts/street_trial.sh points` (about 5 minutes). '
+            printf 'Each model as exported (validation recall 0.98) and exported again at validation recall 0.95 '
+            printf '(target/candidates/), first on the streets stage'"'"'s fresh street-map crops, then on fresh '
+            printf 'crops of the held-out cities.\n\n'
+            $cnrrt_py scripts/city_models.py "${models[@]}" \
+                --seed 99723 --cities $fresh/streets_77101_1024.map $fresh/streets_77102_1024.map
+            printf '\n'
+            $cnrrt_py scripts/city_models.py "${models[@]}" --seed 99725 --by-city
+        } > $results/points.md ;;
+    esac
+done
