@@ -16,16 +16,13 @@
 # folder, training/runs/city-oversample, is committed after training.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-source scripts/trial.sh   # py, cnrrt_py, fifth_model, compare_with_fifth, pool_fifth, more_data_trial, train_more_data
+source scripts/trial.sh   # more_data_trial, train_candidate, evaluate_candidate
 more_data_trial city-oversample "$@"   # sets out, control, results
 for stage in $stages; do
     case $stage in
-    train)
-        train_more_data $out --oversample city-crop=3
-        cp $out/guidance.json $results/candidates/city-oversample.json ;;
+    train) train_candidate city-oversample --oversample city-crop=3 ;;
     evaluate)
-        compare_with_fifth $results 99707 92500 scripts/city_oversample.sh $control/guidance.onnx $out/guidance.onnx
         # The fifth model's gap pooled over its six held-out samples (1200 maps per set).
-        pool_fifth "${fifth_samples[@]}" docs/results/more-data/gap.json $results/gap.json > $results/pooled.md ;;
+        evaluate_candidate 99707 92500 scripts/city_oversample.sh docs/results/more-data/gap.json ;;
     esac
 done

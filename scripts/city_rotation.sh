@@ -18,19 +18,16 @@
 # folder, training/runs/city-rotation, is committed after training.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-source scripts/trial.sh   # py, cnrrt_py, fifth_model, compare_with_fifth, pool_fifth, more_data_trial, train_more_data
+source scripts/trial.sh   # more_data_trial, train_candidate, evaluate_candidate
 more_data_trial city-rotation "$@"   # sets out, control, results
 data=target/dataset-40k-rotated   # train_more_data reads `data`
 dataset_three_scales_rotated $data 4000
 for stage in $stages; do
     case $stage in
-    train)
-        train_more_data $out
-        cp $out/guidance.json $results/candidates/city-rotation.json ;;
+    train) train_candidate city-rotation ;;
     evaluate)
-        compare_with_fifth $results 99315 91500 scripts/city_rotation.sh $control/guidance.onnx $out/guidance.onnx
         # The fifth model's gap pooled over its seven held-out samples (1400 maps per set).
-        pool_fifth "${fifth_samples[@]}" docs/results/more-data/gap.json docs/results/city-oversample/gap.json \
-            $results/gap.json > $results/pooled.md ;;
+        evaluate_candidate 99315 91500 scripts/city_rotation.sh docs/results/more-data/gap.json \
+            docs/results/city-oversample/gap.json ;;
     esac
 done

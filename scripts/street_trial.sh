@@ -23,7 +23,7 @@
 # committed after training.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-source scripts/trial.sh   # py, cnrrt_py, fifth_model, compare_with_fifth, pool_fifth, trial_stages
+source scripts/trial.sh   # py, cnrrt_py, fifth_model, trial_stages, train_candidate, evaluate_candidate, export_at
 trial_stages "train evaluate streets points" "train evaluate streets points" "$@"
 out=training/runs/street-maps
 control=training/runs/more-data
@@ -45,14 +45,11 @@ fresh=target/street-maps-fresh   # the streets and points stages' maps, which no
 $cnrrt_py scripts/street_maps.py --out $fresh --maps 2 --size 1024 --seed 77101
 for stage in $stages; do
     case $stage in
-    train)
-        train_more_data $out
-        cp $out/guidance.json $results/candidates/street-maps.json ;;
+    train) train_candidate street-maps ;;
     evaluate)
-        compare_with_fifth $results 99721 99000 scripts/street_trial.sh $control/guidance.onnx $out/guidance.onnx
         # The fifth model's gap pooled over its nine held-out samples (1800 maps per set).
-        pool_fifth "${fifth_samples[@]}" docs/results/more-data/gap.json docs/results/city-oversample/gap.json \
-            docs/results/city-rotation/gap.json docs/results/city-ceiling/gap.json $results/gap.json > $results/pooled.md ;;
+        evaluate_candidate 99721 99000 scripts/street_trial.sh docs/results/more-data/gap.json \
+            docs/results/city-oversample/gap.json docs/results/city-rotation/gap.json docs/results/city-ceiling/gap.json ;;
     streets)
         {
             printf '# Fresh street maps\n\nRegenerate: `scripts/street_trial.sh streets` (about a minute). '

@@ -11,6 +11,13 @@
 #                                              sets out (training/runs/NAME), control (the
 #                                              more-data run) and results (docs/results/NAME),
 #                                              makes their folders and runs more_data_setup
+#   train_candidate NAME [TRAIN.PY ARGS...]   train_more_data into `out`, its card copied to
+#                                              `results`/candidates/NAME.json
+#   evaluate_candidate CITY_SEED FIRST_SEED SCRIPT [SAMPLE...]
+#                                              compare_with_fifth for `out`'s model with the
+#                                              control, then the fifth model's gap pooled over
+#                                              fifth_samples, the SAMPLEs and this trial's
+#                                              (`results`/pooled.md)
 #   export_at RECALL DATA CHECKPOINT EPOCH OUT [TRAIN.PY ARGS...]
 #                                              the checkpoint's weights (EPOCH its last, so no
 #                                              epoch runs) calibrated on DATA at validation
@@ -58,4 +65,14 @@ train_more_data() {
 export_at() {
     $py -u training/train.py --data "$2" --resume "$3" --epochs "$4" --out "$5" --walk-channel --corner-weight 1 \
         --recall-target "$1" "${@:6}"
+}
+train_candidate() {
+    local name=$1
+    shift
+    train_more_data $out "$@"
+    cp $out/guidance.json $results/candidates/$name.json
+}
+evaluate_candidate() {
+    compare_with_fifth $results "$1" "$2" "$3" $control/guidance.onnx $out/guidance.onnx
+    pool_fifth "${fifth_samples[@]}" "${@:4}" $results/gap.json > $results/pooled.md
 }
