@@ -1,20 +1,21 @@
 """Procedural street maps: building footprints along street grids at any angle.
 
-The last lever docs/decisions.md names as untried against the city gap ("Procedural street
-maps"): a network that has seen only Berlin does not carry over to Boston and Paris, so the
-training city crops are mixed with crops of maps drawn here, whose every district has its own
-street angle, block size, street width and building style. The maps are written as Moving AI
-`.map` files, so `cnrrt dataset --families ... --cities` crops them as it crops Berlin.
+A lever against the city gap (docs/decisions.md, "Procedural street maps"): a network that
+has seen only Berlin does not carry over to Boston and Paris, so scripts/street_trial.sh
+mixes the training city crops with crops of maps drawn here, each district of which has its
+own street angle, block size, street width and building style. The maps are written as
+Moving AI `.map` files, so `cnrrt dataset --families ... --cities` crops them as it crops
+Berlin.
 
     python scripts/street_maps.py --out target/street-maps --maps 3 --size 1024 --seed 77001
 
 Each map is a patchwork of districts (the Voronoi cells of 8–14 random points). A district
 lays a grid of blocks at a random angle: a block is 16–44 cells along the street and 12–36
-across, the street 4–10 cells wide
-(leaving a block at least 6 cells across). A block is one of: a solid block cut into 1–4 buildings by
-1–3-cell gaps (some with an L-shaped notch), a courtyard block, 1–4 detached buildings, or
-empty (a square or a park). The sizes are those of a 256-cell Moving AI city, where a street
-is a few cells wide. Deterministic: numpy's PCG64 from the seed, the same on any machine.
+across, the street 4–10 cells wide (leaving a block at least 6 cells across). A block is one
+of: a solid block cut into 1–4 buildings by 1–3-cell gaps (some with an L-shaped notch), a
+courtyard block, 1–4 detached buildings, or empty (a square or a park). The sizes are those
+of a 256-cell Moving AI city, where a street is a few cells wide. Deterministic: numpy's
+PCG64 from the seed, the same on any machine.
 """
 
 import argparse
@@ -25,7 +26,8 @@ import numpy as np
 
 
 def district_layout(rng, size):
-    """The district of every cell, and each district's parameters."""
+    """The district of every cell (the nearest of 8–14 random centres), the number of
+    districts, and every cell centre's x and y."""
     count = int(rng.integers(8, 15))
     centres = rng.uniform(0, size, (count, 2))
     ys, xs = np.mgrid[0:size, 0:size].astype(np.float32) + 0.5
@@ -96,6 +98,7 @@ def draw_map(seed, size):
 
 
 def write_map(path, occupied):
+    """Writes `occupied` as a Moving AI `.map` file (`@` occupied, `.` free)."""
     h, w = occupied.shape
     rows = np.where(occupied, "@", ".")
     with open(path, "w") as f:

@@ -6,21 +6,22 @@
 # 77001–77006) instead of Berlin. The city list alternates Berlin at 256, 512 and 1024 cells
 # with the street maps, so 250 of the dataset's 500 city crops are Berlin's, 250 the street
 # maps'. The more-data model is the control (its run folder is committed:
-# training/runs/more-data). Then the three models (the fifth, the control, this one):
-# inference and load time, the tuning collection and 100 fresh city crops (numpy seed 99721),
-# both for the choice, and a held-out sample of fresh seeds (99 000 upwards; for the report),
-# paired with the fifth model and with the control, and the fifth model's gap pooled over
-# its nine held-out samples:
-# The streets stage writes streets.md: the three models on 100 crops of two fresh street
-# maps (seeds 77101 and 77102, numpy seed 99723), the kind the candidate trained on but
-# other maps:
-# The points stage exports the candidate, the control and the fifth model at validation
-# recall 0.95 too (target/candidates/), and writes points.md: the six exports on the
-# streets stage's crops and on 100 fresh Boston and Paris crops (numpy seed 99725):
+# training/runs/more-data). Stages:
+#   train     the candidate, into training/runs/street-maps (committed after training);
+#   evaluate  the three models (the fifth, the control, this one): inference and load time,
+#             the tuning collection and 100 fresh city crops (numpy seed 99721), both for the
+#             choice, and a held-out sample of fresh seeds (99 000 upwards; for the report),
+#             paired with the fifth model and with the control; then the fifth model's gap
+#             pooled over its nine held-out samples;
+#   streets   streets.md: the three models on 100 crops of two fresh street maps (seeds 77101
+#             and 77102, numpy seed 99723), the kind the candidate trained on but other maps;
+#   points    the three models exported again at validation recall 0.95 (target/candidates/)
+#             and points.md: the six exports on the streets stage's crops and on 100 fresh
+#             Boston and Paris crops (numpy seed 99725).
 #   scripts/street_trial.sh [train] [evaluate] [streets] [points]   (all four when none is named)
-# On 2 cores the street maps take about a minute, the dataset about 6, training about 31 and
-# the evaluation about 10, one run at a time. The run's folder, training/runs/street-maps, is
-# committed after training.
+# On 2 cores the street maps take about a minute, the dataset under one, training 15 to 26
+# (148 to 258 s an epoch, by machine), the evaluation about 10 and the last two stages about
+# 6, one run at a time.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/trial.sh   # py, cnrrt_py, fifth_model, trial_stages, train_candidate, evaluate_candidate, export_at
