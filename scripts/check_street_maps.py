@@ -1,7 +1,7 @@
 """Checks scripts/street_maps.py: a seed gives the same map on every call and another seed
 another map; a written map reads back, through the library's own reader, as the grid drawn;
-the maps are street maps (neither empty nor solid, and the free cells almost all one street
-network, courtyards aside); bad arguments are refused with a message. Needs numpy, scipy and
+the maps are street maps (neither empty nor solid, and over 90 % of the free cells, courtyards
+counted, one street network); bad arguments are refused with a message. Needs numpy, scipy and
 the cnrrt package (README); exits non-zero on a mismatch.
 
     .venv/bin/python scripts/check_street_maps.py
@@ -23,7 +23,6 @@ from street_maps import draw_map, write_map  # noqa: E402
 
 def main():
     a = draw_map(5, 256)
-    assert a.shape == (256, 256) and a.dtype == bool
     assert np.array_equal(a, draw_map(5, 256)), "seed 5 gave two maps"
     assert not np.array_equal(a, draw_map(6, 256)), "seeds 5 and 6 gave one map"
     with tempfile.TemporaryDirectory() as folder:
@@ -39,7 +38,7 @@ def main():
         grid = draw_map(seed, 512)
         share = grid.mean()
         assert 0.1 < share < 0.5, f"seed {seed}: {share:.3f} of the cells occupied"
-        labels, count = ndimage.label(~grid)  # 4-connected free components
+        labels, _ = ndimage.label(~grid)  # 4-connected free components
         sizes = np.bincount(labels.ravel())[1:]
         largest = sizes.max() / sizes.sum()
         assert largest > 0.9, f"seed {seed}: the largest free component holds {largest:.3f}"

@@ -41,7 +41,7 @@ def main():
     for city in args.cities:
         if not os.path.exists(city_map_path(city)):
             ap.error(f"--cities {city}: expected a city with fixtures/movingai/{city}_0_256.map, "
-                     f"or a .map file")
+                     f"or a .map file that exists")
     models = [cnrrt.Model(path) for path in args.models]
     names = ["label"] + args.models
     # One entry per query and region: its success share, corners, grazed corners, covered

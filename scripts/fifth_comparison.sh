@@ -34,7 +34,10 @@ compare_with_fifth() {
     model_timings "$script evaluate" $fifth/guidance.onnx "$@" > "$results/timings.md"
     target/release/cnrrt-bench guidance --models "$models" --seeds 5 --collection tune --frames squash \
         --processes 2 --made-by "$script" --out "$results/tune"
-    $cnrrt_py scripts/city_models.py --by-city --seed "$city_seed" $fifth/guidance.onnx "$@" > "$results/city.md"
+    {
+        printf 'Regenerate: `%s evaluate` (its `scripts/city_models.py --by-city --seed %s`).\n\n' "$script" "$city_seed"
+        $cnrrt_py scripts/city_models.py --by-city --seed "$city_seed" $fifth/guidance.onnx "$@"
+    } > "$results/city.md"
     target/release/cnrrt-bench gap --models "$models" --maps 200 --seeds 20 --first-seed "$first_seed" \
         --made-by "$script" --out "$results"
     python3 scripts/pool_gap.py "$results/gap.json" --model $fifth/guidance.onnx \

@@ -10,12 +10,14 @@ Berlin.
     python scripts/street_maps.py --out target/street-maps --maps 3 --size 1024 --seed 77001
 
 Each map is a patchwork of districts (the Voronoi cells of 8–14 random points). A district
-lays a grid of blocks at a random angle: a block is 16–44 cells along the street and 12–36
-across, the street 4–10 cells wide (leaving a block at least 6 cells across). A block is one
-of: a solid block cut into 1–4 buildings by 1–3-cell gaps (some with an L-shaped notch), a
-courtyard block, 1–4 detached buildings, or empty (a square or a park). The sizes are those
-of a 256-cell Moving AI city, where a street is a few cells wide. Deterministic: numpy's
-PCG64 from the seed, the same on any machine.
+lays a grid of blocks at a random angle, on a pitch of 16–44 cells along the street and
+12–36 across, the street 4–10 cells wide (so a block is at least 8 by 6 cells). A block is
+one of: a solid block cut into 1–4 buildings by 1–3-cell gaps (some with an L-shaped notch),
+a courtyard block, up to 4 detached buildings, or empty (a square or a park). The sizes are
+those of a 256-cell Moving AI city, where a street is a few cells wide. Deterministic for a
+given NumPy: numpy's PCG64 from the seed, the same on any machine (the trial's maps were
+drawn with NumPy 2.4.6, training/requirements.lock; NumPy does not promise the same
+streams or float rounding across versions).
 """
 
 import argparse
@@ -69,7 +71,8 @@ def draw_map(seed, size):
         style = rng.choice(4, size=shape, p=[0.4, 0.15, 0.3, 0.15])[pu, pv]
         inside = (bu >= 0) & (bu < lu) & (bv >= 0) & (bv < lv)
         # Style 0: a solid block cut across into buildings by narrow gaps, some notched.
-        # Evenly spaced cuts, jittered, and no more than leave each building 7 cells along.
+        # Evenly spaced cuts, jittered, and few enough to leave each building about 7 cells
+        # along.
         cuts = np.minimum(rng.integers(0, 4, size=shape)[pu, pv], max(int(lu // 7) - 1, 0))
         jitter = rng.uniform(-0.15, 0.15, size=shape + (3,))[pu, pv]
         gap = rng.uniform(1, 3, size=shape)[pu, pv]

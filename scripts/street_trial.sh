@@ -19,9 +19,10 @@
 #             and points.md: the six exports on the streets stage's crops and on 100 fresh
 #             Boston and Paris crops (numpy seed 99725).
 #   scripts/street_trial.sh [train] [evaluate] [streets] [points]   (all four when none is named)
-# On 2 cores the street maps take about a minute, the dataset under one, training 15 to 26
-# (148 to 258 s an epoch, by machine), the evaluation about 10 and the last two stages about
-# 6, one run at a time.
+# On 2 cores the street maps take about a minute, the dataset under one, training 15 to 30
+# (by machine: 14.6 minutes of epochs here, where the control took 29.6 at stop 36), the
+# evaluation about 10 and the last two stages about 6, one run at a time. Every run first
+# builds, draws the maps and checks the dataset (about a minute when they are there).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/trial.sh   # py, cnrrt_py, fifth_model, trial_stages, train_candidate, evaluate_candidate, export_at

@@ -1,6 +1,7 @@
 # Sourced by the trial scripts (scripts/stride2_scratch.sh, more_data.sh, city_oversample.sh,
-# city_rotation.sh, city_ceiling.sh); sources scripts/pythons.sh (py, cnrrt_py, both checked)
-# and scripts/fifth_comparison.sh (fifth_model, compare_with_fifth, pool_fifth, fifth_samples):
+# city_rotation.sh, city_ceiling.sh, city_only.sh, street_trial.sh); sources
+# scripts/pythons.sh (py, cnrrt_py, both checked) and scripts/fifth_comparison.sh
+# (fifth_model, compare_with_fifth, pool_fifth, fifth_samples):
 #   trial_stages "ALLOWED" "DEFAULT" ARGS...   sets `stages` to ARGS (DEFAULT when none) and
 #                                              stops the script with exit 2 on a stage not in
 #                                              ALLOWED, before anything builds or trains
