@@ -28,7 +28,7 @@
 # at a time. The run folders are committed after training.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-source scripts/trial.sh   # trial_stages, export_at; py, cnrrt_py, fifth_model
+source scripts/trial.sh   # trial_stages, export_at, train_cities; py, cnrrt_py, fifth_model
 source scripts/datasets.sh   # write_dataset, dataset_three_scales, dataset_three_scales_rotated
 trial_stages "stride4 stride2 boston scratch points evaluate" "stride4 stride2 boston scratch points evaluate" "$@"
 results=docs/results/city-only
@@ -40,11 +40,6 @@ write_dataset $cities fixtures/movingai/Boston_0_256.map,fixtures/movingai/Paris
 write_dataset $boston fixtures/movingai/Boston_0_256.map 4000 0 city-crop
 fifth_model
 candidates=target/candidates
-train_cities() { # dataset, out, checkpoint to continue
-    mkdir -p "$2"
-    $py -u training/train.py --data "$1" --only city-crop --walk-channel --corner-weight 1 --recall-target 0.98 \
-        --out "$2" --resume "$3" --lr 3e-4 --epochs 34 2>&1 | tee "$2/train.log"
-}
 for stage in $stages; do
     case $stage in
     stride4) train_cities $cities training/runs/city-only $fifth/checkpoint.pt ;;

@@ -17,8 +17,14 @@
 #             and 77102, numpy seed 99723), the kind the candidate trained on but other maps;
 #   points    the three models exported again at validation recall 0.95 (target/candidates/)
 #             and points.md: the six exports on the streets stage's crops and on 100 fresh
-#             Boston and Paris crops (numpy seed 99725).
-#   scripts/street_trial.sh [train] [evaluate] [streets] [points]   (all four when none is named)
+#             Boston and Paris crops (numpy seed 99725);
+#   ceiling   a ceiling, never a candidate: the fifth model trained on street maps alone, as
+#             scripts/city_only.sh trains it on the evaluation cities (6000 maps whose 1500
+#             city crops are cut from twelve street maps, seeds 77001–77012; train.py --only
+#             city-crop, epochs 27–34 at 3·10⁻⁴, training/runs/street-only), exported at
+#             validation recall 0.98 and 0.95, and ceiling.md: it beside the fifth model and
+#             the candidate on the streets stage's crops and on the points stage's city crops.
+#   scripts/street_trial.sh [train] [evaluate] [streets] [points] [ceiling]   (all when none is named)
 # On 2 cores the street maps take about a minute, the dataset under one, training 15 to 30
 # (by machine: 14.6 minutes of epochs here, where the control took 29.6 at stop 36), the
 # evaluation about 10 and the last two stages about 6, one run at a time. Every run first
@@ -26,7 +32,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/trial.sh   # py, cnrrt_py, fifth_model, trial_stages, train_candidate, evaluate_candidate, export_at
-trial_stages "train evaluate streets points" "train evaluate streets points" "$@"
+trial_stages "train evaluate streets points ceiling" "train evaluate streets points ceiling" "$@"
 out=training/runs/street-maps
 control=training/runs/more-data
 results=docs/results/street-maps
@@ -79,5 +85,24 @@ for stage in $stages; do
             printf '\n'
             $cnrrt_py scripts/city_models.py "${models[@]}" --seed 99725 --by-city
         } > $results/points.md ;;
+    ceiling)
+        $cnrrt_py scripts/street_maps.py --out $streets --maps 12 --size 1024 --seed 77001
+        only=target/dataset-streets-only
+        write_dataset $only "$(printf "$streets/streets_%s_1024.map\n" $(seq 77001 77012) | paste -sd,)" 6000 0 city-crop
+        train_cities $only training/runs/street-only $fifth/checkpoint.pt
+        export_at 0.95 $only training/runs/street-only/checkpoint.pt 34 target/candidates/street-only-0.95 --only city-crop
+        models=($fifth/guidance.onnx $out/guidance.onnx training/runs/street-only/guidance.onnx
+                target/candidates/street-only-0.95/guidance.onnx)
+        {
+            printf '# Street maps alone: a ceiling\n\nRegenerate: `scripts/street_trial.sh ceiling`. '
+            printf 'The fifth model trained on street-map crops alone (training/runs/street-only), as exported '
+            printf '(validation recall 0.98) and at validation recall 0.95, beside the fifth model and the '
+            printf 'candidate: first on the streets stage'"'"'s fresh street-map crops, then on the points '
+            printf 'stage'"'"'s crops of the held-out cities.\n\n'
+            $cnrrt_py scripts/city_models.py "${models[@]}" \
+                --seed 99723 --cities $fresh/streets_77101_1024.map $fresh/streets_77102_1024.map
+            printf '\n'
+            $cnrrt_py scripts/city_models.py "${models[@]}" --seed 99725 --by-city
+        } > $results/ceiling.md ;;
     esac
 done

@@ -19,6 +19,11 @@
 #                                              control, then the fifth model's gap pooled over
 #                                              fifth_samples, the SAMPLEs and this trial's
 #                                              (`results`/pooled.md)
+#   train_cities DATA OUT CHECKPOINT          the checkpoint trained on DATA's city crops alone
+#                                              (train.py --only city-crop), epochs 27–34 at
+#                                              3·10⁻⁴ with the corner term, exported at
+#                                              validation recall 0.98 into OUT (log in
+#                                              OUT/train.log)
 #   export_at RECALL DATA CHECKPOINT EPOCH OUT [TRAIN.PY ARGS...]
 #                                              the checkpoint's weights (EPOCH its last, so no
 #                                              epoch runs) calibrated on DATA at validation
@@ -76,4 +81,9 @@ train_candidate() {
 evaluate_candidate() {
     compare_with_fifth $results "$1" "$2" "$3" $control/guidance.onnx $out/guidance.onnx
     pool_fifth "${fifth_samples[@]}" "${@:4}" $results/gap.json > $results/pooled.md
+}
+train_cities() {
+    mkdir -p "$2"
+    $py -u training/train.py --data "$1" --only city-crop --walk-channel --corner-weight 1 --recall-target 0.98 \
+        --out "$2" --resume "$3" --lr 3e-4 --epochs 34 2>&1 | tee "$2/train.log"
 }
