@@ -6,10 +6,14 @@ a free cell with exactly one occupied cell among its 8 neighbours, outside the c
 as occupied) and the median length of a free run along a row (a run ends at an obstacle
 or at the crop's edge).
 
-    python3 scripts/city_scales.py        # standard library only, a few seconds
+    python3 scripts/city_scales.py [MAP ...]   # standard library only, a few seconds a map
+
+Any MAP given (a `.map` file, e.g. one of scripts/street_maps.py's) gets a row after the
+Moving AI maps'.
 """
 
 import random
+import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -56,8 +60,10 @@ def main():
     print(f"{CROPS} crops of {CROP} x {CROP} per map, offsets from random.Random(1)")
     print("| map | occupied share | convex cells per crop | median free run (cells) |")
     print("|---|---|---|---|")
-    for name in MAPS:
-        occ, corners, run = crop_stats(load(ROOT / "fixtures/movingai" / f"{name}.map"))
+    paths = [(name, ROOT / "fixtures/movingai" / f"{name}.map") for name in MAPS]
+    paths += [(Path(arg).stem, Path(arg)) for arg in sys.argv[1:]]
+    for name, path in paths:
+        occ, corners, run = crop_stats(load(path))
         print(f"| {name} | {occ:.3f} | {corners:.0f} | {run} |")
 
 

@@ -15,6 +15,7 @@
 #             pooled over its nine held-out samples;
 #   streets   streets.md: the three models on 100 crops of two fresh street maps (seeds 77101
 #             and 77102, numpy seed 99723), the kind the candidate trained on but other maps;
+#             and scales.md: those maps' crops beside the Moving AI cities' (scripts/city_scales.py);
 #   points    the three models exported again at validation recall 0.95 (target/candidates/)
 #             and points.md: the six exports on the streets stage's crops and on 100 fresh
 #             Boston and Paris crops (numpy seed 99725);
@@ -65,7 +66,14 @@ for stage in $stages; do
             printf 'that no model trained on (seeds 77101 and 77102, 1024 cells a side), instead of Boston and Paris.\n\n'
             $cnrrt_py scripts/city_models.py $fifth/guidance.onnx $control/guidance.onnx $out/guidance.onnx \
                 --seed 99723 --cities $fresh/streets_77101_1024.map $fresh/streets_77102_1024.map
-        } > $results/streets.md ;;
+        } > $results/streets.md
+        {
+            printf '# The street maps beside the Moving AI cities\n\nRegenerate: `scripts/street_trial.sh streets`. '
+            printf 'A training street map (77001) and the two fresh ones after the Moving AI maps; convex cells by '
+            printf 'the 3 x 3 rule on the raw grid (`scripts/city_scales.py`).\n\n'
+            python3 scripts/city_scales.py $streets/streets_77001_1024.map $fresh/streets_77101_1024.map \
+                $fresh/streets_77102_1024.map
+        } > $results/scales.md ;;
     points)
         candidates=target/candidates
         export_at 0.95 $data $out/checkpoint.pt 32 $candidates/street-maps-0.95
