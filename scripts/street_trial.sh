@@ -28,7 +28,8 @@
 #   scripts/street_trial.sh [train] [evaluate] [streets] [points] [ceiling]   (all when none is named)
 # On 2 cores the street maps take about a minute, the dataset under one, training 15 to 30
 # (by machine: 14.6 minutes of epochs here, where the control took 29.6 at stop 36), the
-# evaluation about 10 and the last two stages about 6, one run at a time. Every run first
+# evaluation about 10, the streets and points stages about 6 and the ceiling about 10 (its
+# dataset 2, its epochs 6), one run at a time. Every run first
 # builds, draws the maps and checks the dataset (about a minute when they are there).
 set -euo pipefail
 cd "$(dirname "$0")/.."
