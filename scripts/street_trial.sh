@@ -51,8 +51,14 @@ for k in 1 2 3 4 5 6; do
 done
 data=target/dataset-streets   # train_more_data reads `data`
 write_dataset $data "$cities" 4000
-fresh=target/street-maps-fresh   # the streets and points stages' maps, which no model trains on
+fresh=target/street-maps-fresh   # the streets, points and ceiling stages' maps, which no model trains on
 $cnrrt_py scripts/street_maps.py --out $fresh --maps 2 --size 1024 --seed 77101
+# The models' tables (scripts/city_models.py) on 100 crops of the fresh street maps (numpy seed
+# 99723) and on 100 crops of Boston and Paris, one table a city too (numpy seed 99725).
+street_table() {
+    $cnrrt_py scripts/city_models.py "$@" --seed 99723 --cities $fresh/streets_77101_1024.map $fresh/streets_77102_1024.map
+}
+city_table() { $cnrrt_py scripts/city_models.py "$@" --seed 99725 --by-city; }
 for stage in $stages; do
     case $stage in
     train) train_candidate street-maps ;;
@@ -65,8 +71,7 @@ for stage in $stages; do
             printf '# Fresh street maps\n\nRegenerate: `scripts/street_trial.sh streets` (about a minute). '
             printf 'The queries of `scripts/city_queries.py`, cut from two street maps of `scripts/street_maps.py` '
             printf 'that no model trained on (seeds 77101 and 77102, 1024 cells a side), instead of Boston and Paris.\n\n'
-            $cnrrt_py scripts/city_models.py $fifth/guidance.onnx $control/guidance.onnx $out/guidance.onnx \
-                --seed 99723 --cities $fresh/streets_77101_1024.map $fresh/streets_77102_1024.map
+            street_table $fifth/guidance.onnx $control/guidance.onnx $out/guidance.onnx
         } > $results/streets.md
         {
             printf '# The street maps beside the Moving AI cities\n\nRegenerate: `scripts/street_trial.sh streets`. '
@@ -89,13 +94,13 @@ for stage in $stages; do
             printf 'Each model as exported (validation recall 0.98) and exported again at validation recall 0.95 '
             printf '(target/candidates/), first on the streets stage'"'"'s fresh street-map crops, then on fresh '
             printf 'crops of the held-out cities.\n\n'
-            $cnrrt_py scripts/city_models.py "${models[@]}" \
-                --seed 99723 --cities $fresh/streets_77101_1024.map $fresh/streets_77102_1024.map
+            street_table "${models[@]}"
             printf '\n'
-            $cnrrt_py scripts/city_models.py "${models[@]}" --seed 99725 --by-city
+            city_table "${models[@]}"
         } > $results/points.md ;;
     ceiling)
-        $cnrrt_py scripts/street_maps.py --out $streets --maps 12 --size 1024 --seed 77001
+        # Six more street maps beside the train stage's six (77001–77006).
+        $cnrrt_py scripts/street_maps.py --out $streets --maps 6 --size 1024 --seed 77007
         only=target/dataset-streets-only
         write_dataset $only "$(printf "$streets/streets_%s_1024.map\n" $(seq 77001 77012) | paste -sd,)" 6000 0 city-crop
         train_cities $only training/runs/street-only $fifth/checkpoint.pt
@@ -108,10 +113,9 @@ for stage in $stages; do
             printf '(validation recall 0.98) and at validation recall 0.95, beside the fifth model and the '
             printf 'candidate: first on the streets stage'"'"'s fresh street-map crops, then on the points '
             printf 'stage'"'"'s crops of the held-out cities.\n\n'
-            $cnrrt_py scripts/city_models.py "${models[@]}" \
-                --seed 99723 --cities $fresh/streets_77101_1024.map $fresh/streets_77102_1024.map
+            street_table "${models[@]}"
             printf '\n'
-            $cnrrt_py scripts/city_models.py "${models[@]}" --seed 99725 --by-city
+            city_table "${models[@]}"
         } > $results/ceiling.md ;;
     esac
 done
